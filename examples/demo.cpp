@@ -1,0 +1,28 @@
+// The main demo: the paper's Pick Meat specification checked on two executions of the task.
+#include <iostream>
+
+#include "ltldiff/ltlf.hpp"
+
+int main() {
+  namespace lf = ltldiff::ltlf;
+  // Appendix table of the paper: p1 meat grasped, p2 meat lifted, p3 meat reaches target height.
+  const char* spec = "G(!p3 -> (!p3 U p1)) & G(p1 -> X(F p2)) & G(p2 -> F p3)";
+  lf::formula_store store;
+  const lf::formula phi = lf::parse(store, spec);
+  lf::evaluator check(store, phi);
+  std::cout << "Pick Meat: " << lf::to_string(store, phi) << "\n  (" << check.code().size()
+            << " unique subformulas over " << check.code().atoms().size() << " propositions)\n";
+
+  // One step per line of the compact notation: the propositions true at that step.
+  const char* runs[][2] = {
+      {"grasp, lift, reach the height", "{};p1;p1,p2;p2,p3"},
+      {"lift without a grasp", "{};p2;p2,p3"},
+  };
+  for (const auto& [what, steps] : runs) {
+    const lf::trace tr = lf::parse_trace_string(steps, {"p1", "p2", "p3"});
+    std::cout << "  " << what << " " << lf::to_string(tr) << ": "
+              << (check.holds(tr) ? "satisfied" : "violated") << "\n    per step:";
+    for (bool v : check.holds_at_each_step(tr)) std::cout << ' ' << (v ? 'T' : 'F');
+    std::cout << '\n';
+  }
+}

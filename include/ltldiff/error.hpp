@@ -1,0 +1,92 @@
+// ltldiff/error.hpp — the exception hierarchy; every message names what went wrong and where.
+#pragma once
+
+#include <cstddef>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace ltldiff {
+
+// Base of every exception the library throws, so callers can catch one type as a wildcard.
+// The message lives in a std::runtime_error member: copying an exception cannot throw.
+class error : public std::exception {
+ public:
+  explicit error(const std::string& message) : message_(message) {}
+  [[nodiscard]] const char* what() const noexcept override { return message_.what(); }
+
+ private:
+  std::runtime_error message_;
+};
+
+// A formula that does not parse. `byte()` is the 0-based offset of the offending place; what()
+// holds "ltlf parse error at byte N: <reason>" followed by the input line and a caret under it.
+class parse_error : public error {
+ public:
+  [[nodiscard]] static parse_error create(std::string_view input, std::size_t byte,
+                                          std::string_view reason);
+  [[nodiscard]] std::size_t byte() const noexcept { return byte_; }
+
+ private:
+  parse_error(const std::string& message, std::size_t byte) : error(message), byte_(byte) {}
+  std::size_t byte_;
+};
+
+// Malformed trace input (CSV or compact string); line and column are 1-based.
+class trace_error : public error {
+ public:
+  [[nodiscard]] static trace_error create(std::string_view source, std::size_t line,
+                                          std::size_t column, std::string_view reason) {
+    std::string m(source);
+    m += ':' + std::to_string(line) + ':' + std::to_string(column) + ": " + std::string(reason);
+    return trace_error(m, line, column);
+  }
+  [[nodiscard]] std::size_t line() const noexcept { return line_; }
+  [[nodiscard]] std::size_t column() const noexcept { return column_; }
+
+ private:
+  trace_error(const std::string& message, std::size_t line, std::size_t column)
+      : error(message), line_(line), column_(column) {}
+  std::size_t line_;
+  std::size_t column_;
+};
+
+// A formula names a proposition that the data it is evaluated on does not provide.
+class proposition_error : public error {
+ public:
+  proposition_error(const std::string& message, std::string proposition)
+      : error(message), proposition_(std::move(proposition)) {}
+  [[nodiscard]] const std::string& proposition() const noexcept { return proposition_; }
+
+ private:
+  std::string proposition_;
+};
+
+inline parse_error parse_error::create(std::string_view input, std::size_t byte,
+                                       std::string_view reason) {
+  if (byte > input.size()) byte = input.size();
+  std::string m = "ltlf parse error at byte " + std::to_string(byte) + ": " + std::string(reason);
+  // The line holding the offset, cut to a window so a 100 kB one-line formula stays readable.
+  std::size_t begin = input.rfind('\n', byte == 0 ? 0 : byte - 1);
+  begin = (begin == std::string_view::npos || input[begin] != '\n') ? 0 : begin + 1;
+  if (byte < begin) begin = byte;
+  std::size_t end = input.find('\n', byte);
+  if (end == std::string_view::npos) end = input.size();
+  constexpr std::size_t half_window = 60;
+  std::string prefix, suffix;
+  if (byte - begin > half_window) begin = byte - half_window, prefix = "...";
+  if (end - byte > half_window) end = byte + half_window, suffix = "...";
+  std::string_view line = input.substr(begin, end - begin);
+  m += "\n  " + prefix + std::string(line) + suffix + "\n  " + std::string(prefix.size(), ' ');
+  // Keep tabs so the caret lines up; count UTF-8 lead bytes only, one column per character.
+  for (std::size_t i = begin; i < byte; ++i) {
+    const auto c = static_cast<unsigned char>(input[i]);
+    if ((c & 0xC0u) == 0x80u) continue;
+    m += c == '\t' ? '\t' : ' ';
+  }
+  m += '^';
+  return parse_error(m, byte);
+}
+
+}  // namespace ltldiff

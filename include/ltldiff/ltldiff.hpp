@@ -1,0 +1,4 @@
+// ltldiff/ltldiff.hpp — everything ltldiff provides.
+#pragma once
+
+#include "ltldiff/ltlf.hpp"

@@ -1,0 +1,13 @@
+// ltldiff/ltlf.hpp — the LTLf module: formulas, parsing, printing, traces, evaluation.
+#pragma once
+
+#include "ltldiff/error.hpp"
+#include "ltldiff/ltlf/evaluate.hpp"
+#include "ltldiff/ltlf/formula.hpp"
+#include "ltldiff/ltlf/naive.hpp"
+#include "ltldiff/ltlf/op.hpp"
+#include "ltldiff/ltlf/parse.hpp"
+#include "ltldiff/ltlf/print.hpp"
+#include "ltldiff/ltlf/program.hpp"
+#include "ltldiff/ltlf/read_trace.hpp"
+#include "ltldiff/ltlf/trace.hpp"

@@ -1,0 +1,287 @@
+// ltldiff/ltlf/read_trace.hpp — traces from CSV text and from the compact "a,b;;c" notation.
+#pragma once
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <optional>
+#include <span>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ltldiff/error.hpp"
+#include "ltldiff/ltlf/detail/lexer.hpp"
+#include "ltldiff/ltlf/trace.hpp"
+
+namespace ltldiff::ltlf {
+
+namespace detail {
+
+[[nodiscard]] inline bool is_blank(char c) noexcept { return c == ' ' || c == '\t' || c == '\r'; }
+
+// One CSV field: its text (quotes removed) and its 1-based column.
+struct csv_field {
+  std::string text;
+  std::size_t column;
+};
+
+[[nodiscard]] inline std::vector<csv_field> split_csv_line(std::string_view source,
+                                                           std::size_t line_no,
+                                                           std::string_view line) {
+  std::vector<csv_field> fields;
+  std::size_t i = 0;
+  const auto fail = [&](std::size_t at, std::string_view why) {
+    throw trace_error::create(source, line_no, at + 1, why);
+  };
+  for (;;) {
+    while (i < line.size() && is_blank(line[i])) ++i;
+    csv_field f{{}, i + 1};
+    if (i < line.size() && line[i] == '"') {
+      const std::size_t open = i++;
+      for (;; ++i) {
+        if (i >= line.size()) fail(open, "unterminated quoted field");
+        if (line[i] == '"') {
+          if (i + 1 < line.size() && line[i + 1] == '"') {
+            f.text += '"';
+            ++i;
+            continue;
+          }
+          ++i;
+          break;
+        }
+        f.text += line[i];
+      }
+      while (i < line.size() && is_blank(line[i])) ++i;
+      if (i < line.size() && line[i] != ',') fail(i, "expected ',' after a quoted field");
+    } else {
+      const std::size_t begin = i;
+      while (i < line.size() && line[i] != ',') ++i;
+      std::size_t end = i;
+      while (end > begin && is_blank(line[end - 1])) --end;
+      f.text = std::string(line.substr(begin, end - begin));
+    }
+    fields.push_back(std::move(f));
+    if (i >= line.size()) return fields;
+    ++i;  // the ','
+  }
+}
+
+[[nodiscard]] inline std::optional<bool> parse_bool_field(std::string_view s) noexcept {
+  const auto ieq = [](std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if ((a[i] | 0x20) != b[i]) return false;
+    return true;
+  };
+  if (s == "1" || ieq(s, "true")) return true;
+  if (s == "0" || ieq(s, "false")) return false;
+  return std::nullopt;
+}
+
+}  // namespace detail
+
+// CSV: a header row of proposition names, then one row per step of 0/1 or true/false
+// (case-insensitive). Fields may be double-quoted ("" inside quotes is a quote); blank lines
+// and lines starting with '#' are skipped; CRLF line ends are accepted. Errors name
+// `source:line:column`.
+[[nodiscard]] inline trace parse_trace_csv(std::string_view text,
+                                           std::string_view source = "<csv>") {
+  std::vector<std::string> names;
+  std::vector<std::size_t> name_columns;
+  std::vector<std::vector<bool>> rows;
+  std::size_t line_no = 0, last_line = 0;
+  bool have_header = false;
+  for (std::size_t pos = 0; pos <= text.size();) {
+    std::size_t nl = text.find('\n', pos);
+    if (nl == std::string_view::npos) nl = text.size();
+    std::string_view line = text.substr(pos, nl - pos);
+    pos = nl + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    std::size_t first = 0;
+    while (first < line.size() && detail::is_blank(line[first])) ++first;
+    if (first == line.size() || line[first] == '#') continue;
+    last_line = line_no;
+    const auto fields = detail::split_csv_line(source, line_no, line);
+    if (!have_header) {
+      have_header = true;
+      for (const auto& f : fields) {
+        if (f.text.empty()) throw trace_error::create(source, line_no, f.column,
+                                                      "empty proposition name in the header");
+        for (std::size_t j = 0; j < names.size(); ++j)
+          if (names[j] == f.text)
+            throw trace_error::create(source, line_no, f.column,
+                                      "duplicate proposition '" + f.text + "' (also column " +
+                                          std::to_string(name_columns[j]) + ")");
+        names.push_back(f.text);
+        name_columns.push_back(f.column);
+      }
+      continue;
+    }
+    if (fields.size() != names.size()) {
+      const std::size_t col =
+          fields.size() > names.size() ? fields[names.size()].column : line.size() + 1;
+      throw trace_error::create(source, line_no, col,
+                                "expected " + std::to_string(names.size()) + " values, found " +
+                                    std::to_string(fields.size()));
+    }
+    std::vector<bool> row(names.size());
+    for (std::size_t j = 0; j < fields.size(); ++j) {
+      const auto v = detail::parse_bool_field(fields[j].text);
+      if (!v)
+        throw trace_error::create(source, line_no, fields[j].column,
+                                  "expected 0, 1, true or false for '" + names[j] + "', found '" +
+                                      fields[j].text + "'");
+      row[j] = *v;
+    }
+    rows.push_back(std::move(row));
+  }
+  if (!have_header) throw trace_error::create(source, 1, 1, "missing header row");
+  if (rows.empty())
+    throw trace_error::create(source, last_line + 1, 1,
+                              "no steps after the header (an empty trace has no verdict)");
+  trace tr(std::move(names), rows.size());
+  for (std::size_t t = 0; t < rows.size(); ++t)
+    for (std::size_t p = 0; p < rows[t].size(); ++p)
+      if (rows[t][p]) tr.set(p, t);
+  return tr;
+}
+
+// Reads a whole file (or "-" for standard input) and parses it as CSV.
+[[nodiscard]] inline trace read_trace_csv_file(const std::string& path) {
+  std::string text;
+  if (path == "-") {
+    std::ostringstream ss;
+    ss << std::cin.rdbuf();
+    text = ss.str();
+    return parse_trace_csv(text, "<stdin>");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw error("cannot open trace file '" + path + "': " + std::strerror(errno));
+  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (in.bad()) throw error("cannot read trace file '" + path + "'");
+  return parse_trace_csv(text, path);
+}
+
+namespace detail {
+
+// The compact notation, with the proposition list either fixed in advance or collected.
+[[nodiscard]] inline trace parse_compact(std::string_view text, std::string_view source,
+                                         const std::vector<std::string>* fixed) {
+  std::vector<std::string> names = fixed ? *fixed : std::vector<std::string>{};
+  std::vector<std::vector<std::size_t>> steps(1);
+  std::size_t i = 0, line = 1, line_start = 0;
+  const auto fail = [&](std::size_t at, std::string_view why) {
+    throw trace_error::create(source, line, at - line_start + 1, why);
+  };
+  const auto skip_space = [&] {
+    for (; i < text.size(); ++i) {
+      if (text[i] == '\n') ++line, line_start = i + 1;
+      else if (!is_blank(text[i])) break;
+    }
+  };
+  skip_space();
+  if (i == text.size()) fail(i, "empty trace (an empty trace has no verdict)");
+  // Grammar: step (';' step)*; step := ['{'] [name (',' name)*] ['}'].
+  for (;;) {
+    skip_space();
+    const bool braced = i < text.size() && text[i] == '{';
+    if (braced) ++i, skip_space();
+    bool expect_name = false;
+    for (;;) {
+      skip_space();
+      if (i >= text.size() || text[i] == ';' || text[i] == '}') {
+        if (expect_name) fail(i, "expected a proposition after ','");
+        break;
+      }
+      const std::size_t begin = i;
+      std::string name;
+      if (text[i] == '"') {
+        for (++i;; ++i) {
+          if (i >= text.size() || text[i] == '\n') fail(begin, "unterminated quoted proposition");
+          if (text[i] == '"') break;
+          if (text[i] == '\\' && i + 1 < text.size() && (text[i + 1] == '"' || text[i + 1] == '\\'))
+            ++i;
+          name += text[i];
+        }
+        ++i;
+        if (name.empty()) fail(begin, "empty quoted proposition");
+      } else if (is_atom_start(text[i])) {
+        while (i < text.size() && is_atom_char(text[i])) ++i;
+        name = std::string(text.substr(begin, i - begin));
+      } else {
+        fail(i, "expected a proposition name, found " +
+                    describe_byte(static_cast<unsigned char>(text[i])));
+      }
+      std::size_t index = std::find(names.begin(), names.end(), name) - names.begin();
+      if (index == names.size()) {
+        if (fixed) fail(begin, "proposition '" + name + "' is not one of " + join_names(names));
+        names.push_back(name);
+      }
+      steps.back().push_back(index);
+      skip_space();
+      expect_name = i < text.size() && text[i] == ',';
+      if (expect_name) ++i;
+      else if (i < text.size() && text[i] != ';' && text[i] != '}')
+        fail(i, "expected ',' or ';', found " + describe_byte(static_cast<unsigned char>(text[i])));
+    }
+    if (braced) {
+      if (i >= text.size() || text[i] != '}') fail(i, "expected '}'");
+      ++i;
+      skip_space();
+    } else if (i < text.size() && text[i] == '}') {
+      fail(i, "unmatched '}'");
+    }
+    if (i >= text.size()) break;
+    if (text[i] != ';') fail(i, "expected ';' between steps");
+    ++i;
+    steps.emplace_back();
+  }
+  trace tr(std::move(names), steps.size());
+  for (std::size_t t = 0; t < steps.size(); ++t)
+    for (std::size_t p : steps[t]) tr.set(p, t);
+  return tr;
+}
+
+}  // namespace detail
+
+// Compact notation: steps separated by ';', the true propositions of a step separated by ','
+// ("a,b;;c" is three steps: {a,b}, {}, {c}). A step may be wrapped in braces, so "{}" is a
+// one-step trace where nothing holds. Names are bare identifiers or double-quoted strings.
+// The propositions are the names mentioned, in order of first mention.
+[[nodiscard]] inline trace parse_trace_string(std::string_view text) {
+  return detail::parse_compact(text, "<trace>", nullptr);
+}
+
+// The same, over a fixed proposition list: a name outside it is an error (typos cannot slip
+// through as a new, always-false proposition). `source` names the input in error messages.
+[[nodiscard]] inline trace parse_trace_string(std::string_view text,
+                                              const std::vector<std::string>& propositions,
+                                              std::string_view source = "<trace>") {
+  detail::check_propositions(propositions);
+  return detail::parse_compact(text, source, &propositions);
+}
+
+// The trace in compact notation (braced steps), the inverse of parse_trace_string.
+[[nodiscard]] inline std::string to_string(const trace& tr) {
+  std::string out;
+  for (std::size_t t = 0; t < tr.length(); ++t) {
+    out += t ? ";{" : "{";
+    bool first = true;
+    for (std::size_t p = 0; p < tr.propositions().size(); ++p) {
+      if (!tr.get(p, t)) continue;
+      if (!first) out += ',';
+      first = false;
+      detail::append_atom(out, tr.propositions()[p]);
+    }
+    out += '}';
+  }
+  return out;
+}
+
+}  // namespace ltldiff::ltlf

@@ -1,0 +1,36 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# Catch2's main is compiled once and linked into every test program.
+add_library(ltldiff_catch_main OBJECT catch_main.cpp)
+target_link_libraries(ltldiff_catch_main PUBLIC Catch2::Catch2)
+
+# ltldiff_add_tests(<name> <module> <sources...>): one test program per module.
+function(ltldiff_add_tests name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ltldiff::ltldiff ltldiff_catch_main ltldiff_strict)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${name} PRIVATE LTLDIFF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+ltldiff_add_tests(ltlf_tests
+  ltlf/formula.cpp ltlf/parse.cpp ltlf/print.cpp ltlf/trace.cpp ltlf/read_trace.cpp
+  ltlf/naive.cpp ltlf/evaluate.cpp ltlf/paper_formulas.cpp)
+
+add_subdirectory(cli)
+
+# The package seen from outside: a consumer project built against an installed copy
+# (find_package) and against the source tree (add_subdirectory).
+if(LTLDIFF_INSTALL)
+  add_test(NAME consumer_find_package COMMAND ${CMAKE_COMMAND} -DMODE=find_package
+    -DLTLDIFF_BUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-fp
+    -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  set_tests_properties(consumer_find_package PROPERTIES LABELS consumer)
+endif()
+add_test(NAME consumer_add_subdirectory COMMAND ${CMAKE_COMMAND} -DMODE=add_subdirectory
+  -DLTLDIFF_SOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-as
+  -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR}
+  -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(consumer_add_subdirectory PROPERTIES LABELS consumer)

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# Exercises the ltldiff command line: outputs, exit codes, error messages.
+# usage: cli_test.sh /path/to/ltldiff /path/to/data
+set -u
+bin=$1
+data=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+
+# expect NAME RC EXPECTED_STDOUT EXPECTED_STDERR_SUBSTRING -- command args...
+expect() {
+  local name=$1 rc=$2 out=$3 err=$4
+  shift 5
+  local got_out got_err got_rc
+  got_out=$("$@" 2>"$tmp/err")
+  got_rc=$?
+  got_err=$(cat "$tmp/err")
+  if [[ $got_rc != "$rc" || $got_out != "$out" || $got_err != *"$err"* ]]; then
+    echo "FAIL $name: $*"
+    echo "  exit $got_rc (want $rc)"
+    echo "  stdout: $got_out"
+    echo "  want:   $out"
+    echo "  stderr: $got_err"
+    echo "  want substring: $err"
+    failures=$((failures + 1))
+  else
+    echo "ok   $name"
+  fi
+}
+
+pick='G(!p3 -> (!p3 U p1)) & G(p1 -> X(F p2)) & G(p2 -> F p3)'
+
+expect parse 0 'G(!p3 -> !p3 U p1) & G(p1 -> X F p2) & G(p2 -> F p3)' '' -- "$bin" parse "$pick"
+expect parse-full 0 '(G((!p3) -> ((!p3) U p1))) & (G(p1 -> (X(F p2))))' '' -- \
+  "$bin" parse --full-parens 'G(!p3 -> (!p3 U p1)) & G(p1 -> X(F p2))'
+expect parse-spot 0 'G F p2' '' -- "$bin" parse 'GFp2'
+expect parse-error 2 '' $'ltlf parse error at byte 6: expected a formula, found end of input\n  G(a ->\n        ^' -- \
+  "$bin" parse 'G(a ->'
+
+printf '%s\n' "$pick" >"$tmp/pick.ltl"
+expect parse-file 0 'G(!p3 -> !p3 U p1) & G(p1 -> X F p2) & G(p2 -> F p3)' '' -- "$bin" parse -f "$tmp/pick.ltl"
+expect parse-stdin 0 'G(!p3 -> !p3 U p1) & G(p1 -> X F p2) & G(p2 -> F p3)' '' -- \
+  bash -c "\"$bin\" parse -f - <\"$tmp/pick.ltl\""
+expect parse-missing-file 2 '' "cannot open '$tmp/none.ltl': No such file or directory" -- \
+  "$bin" parse -f "$tmp/none.ltl"
+
+expect check-sat 0 satisfied '' -- "$bin" check "$pick" --trace '{};p1;p1,p2;p2,p3'
+expect check-viol 1 violated '' -- "$bin" check "$pick" --trace '{};p2;p2,p3'
+expect check-positions 0 $'0 satisfied\n1 satisfied\n2 satisfied\n3 satisfied' '' -- \
+  "$bin" check "$pick" --trace '{};p1;p1,p2;p2,p3' --positions
+expect check-positions-x 0 $'0 satisfied\n1 violated' '' -- "$bin" check 'X a' --trace ';a' --positions
+expect check-positions-viol 1 $'0 violated\n1 satisfied\n2 violated' '' -- "$bin" check 'X a' --trace 'a;;a' --positions
+expect check-unknown-prop 2 '' "--trace:1:4: proposition 'p4' is not one of [p3, p1, p2]" -- \
+  "$bin" check "$pick" --trace 'p1;p4'
+expect check-empty-trace 2 '' '--trace:1:1: empty trace' -- "$bin" check "$pick" --trace ''
+
+printf 'p1,p2,p3\n0,0,0\n1,0,0\n1,1,0\n0,1,1\n' >"$tmp/good.csv"
+expect check-csv 0 satisfied '' -- "$bin" check "$pick" "$tmp/good.csv"
+expect check-csv-file-formula 0 satisfied '' -- "$bin" check -f "$tmp/pick.ltl" "$tmp/good.csv"
+expect check-csv-stdin 0 satisfied '' -- bash -c "\"$bin\" check '$pick' - <\"$tmp/good.csv\""
+expect check-both-stdin 2 '' 'cannot both come from standard input' -- \
+  "$bin" check -f - - </dev/null
+printf 'p1,p2\n0,1\n' >"$tmp/short.csv"
+expect check-missing-column 2 '' "formula proposition 'p3' is not among the trace's propositions [p1, p2]" -- \
+  "$bin" check "$pick" "$tmp/short.csv"
+printf 'p1,p2,p3\n0,1,2\n' >"$tmp/bad.csv"
+expect check-bad-csv 2 '' "$tmp/bad.csv:2:5: expected 0, 1, true or false for 'p3', found '2'" -- \
+  "$bin" check "$pick" "$tmp/bad.csv"
+printf 'p1,p2,p3\n' >"$tmp/empty.csv"
+expect check-empty-csv 2 '' 'no steps after the header (an empty trace has no verdict)' -- \
+  "$bin" check "$pick" "$tmp/empty.csv"
+expect check-missing-trace 2 '' 'ltldiff check: missing argument' -- "$bin" check "$pick"
+expect check-unknown-option 2 '' "unknown option '--frobnicate'" -- "$bin" check "$pick" --frobnicate x
+
+# A formula longer than the argument limit of the operating system, through -f.
+python3 - "$tmp/long.ltl" <<'PY' 2>/dev/null || { for i in $(seq 1 300000); do printf 'a & '; done; printf 'b\n'; } >"$tmp/long.ltl"
+import sys
+open(sys.argv[1], "w").write("a & " * 300000 + "b\n")
+PY
+expect check-long-formula 0 satisfied '' -- "$bin" check -f "$tmp/long.ltl" --trace 'a,b'
+
+# Every paper formula parses and prints back to itself.
+grep '^formula = ' "$data/paper_formulas.txt" | sed 's/^formula = //' | while IFS= read -r f; do
+  once=$("$bin" parse "$f") && twice=$("$bin" parse "$once") && [[ $once == "$twice" ]] ||
+    { echo "FAIL paper formula round trip: $f"; exit 1; }
+done || failures=$((failures + 1))
+
+expect help 0 '' '' -- bash -c "\"$bin\" --help | grep -q 'check     check a formula'"
+expect check-help 0 '' '' -- bash -c "\"$bin\" check --help | grep -q 'Exit status: 0 satisfied, 1 violated, 2 error.'"
+expect unknown-command 2 '' "ltldiff: unknown command 'frob'" -- "$bin" frob
+expect version 0 'ltldiff 0.1.0' '' -- "$bin" --version
+
+if ((failures)); then
+  echo "$failures CLI check(s) failed"
+  exit 1
+fi
+echo "all CLI checks passed"

@@ -1,0 +1,86 @@
+#include "ltldiff/ltlf/read_trace.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace ltldiff::ltlf;
+
+namespace {
+// The trace as rows of 0/1, one string per step, for compact comparisons.
+std::vector<std::string> rows(const trace& tr) {
+  std::vector<std::string> out;
+  for (std::size_t t = 0; t < tr.length(); ++t) {
+    std::string r;
+    for (std::size_t p = 0; p < tr.propositions().size(); ++p) r += tr.get(p, t) ? '1' : '0';
+    out.push_back(r);
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("CSV: header of names, rows of 0/1 or true/false", "[ltlf][read_trace]") {
+  const trace tr = parse_trace_csv(
+      "# pick meat\r\n"
+      "p1, \"meat lifted\" ,p3\r\n"
+      "0,0,0\r\n"
+      "\r\n"
+      "1,TRUE,false\n"
+      "  true , 0 , 1  \n");
+  CHECK(tr.propositions() == std::vector<std::string>{"p1", "meat lifted", "p3"});
+  CHECK(rows(tr) == std::vector<std::string>{"000", "110", "101"});
+  CHECK(parse_trace_csv("\"a \"\"q\"\"\"\n1").propositions()[0] == "a \"q\"");
+}
+
+TEST_CASE("CSV errors name source, line and column", "[ltlf][read_trace]") {
+  CHECK_THROWS_WITH(parse_trace_csv("a,b\n0,1\n1,x\n", "t.csv"),
+                    "t.csv:3:3: expected 0, 1, true or false for 'b', found 'x'");
+  CHECK_THROWS_WITH(parse_trace_csv("a,b\n0\n", "t.csv"), "t.csv:2:2: expected 2 values, found 1");
+  CHECK_THROWS_WITH(parse_trace_csv("a,b\n0,1,1\n", "t.csv"),
+                    "t.csv:2:5: expected 2 values, found 3");
+  CHECK_THROWS_WITH(parse_trace_csv("a,b,a\n", "t.csv"),
+                    "t.csv:1:5: duplicate proposition 'a' (also column 1)");
+  CHECK_THROWS_WITH(parse_trace_csv("a,,b\n", "t.csv"), "t.csv:1:3: empty proposition name in the header");
+  CHECK_THROWS_WITH(parse_trace_csv("a,b\n", "t.csv"),
+                    "t.csv:2:1: no steps after the header (an empty trace has no verdict)");
+  CHECK_THROWS_WITH(parse_trace_csv("", "t.csv"), "t.csv:1:1: missing header row");
+  CHECK_THROWS_WITH(parse_trace_csv("# only\n\n", "t.csv"), "t.csv:1:1: missing header row");
+  CHECK_THROWS_WITH(parse_trace_csv("\"a,b\n", "t.csv"), "t.csv:1:1: unterminated quoted field");
+  CHECK_THROWS_WITH(parse_trace_csv("\"a\" x,b\n", "t.csv"),
+                    "t.csv:1:5: expected ',' after a quoted field");
+  CHECK_THROWS_AS(parse_trace_csv("a\n2\n"), ltldiff::trace_error);
+}
+
+TEST_CASE("a trace file that cannot be opened is an error naming it", "[ltlf][read_trace]") {
+  CHECK_THROWS_WITH(read_trace_csv_file("/nonexistent/t.csv"),
+                    "cannot open trace file '/nonexistent/t.csv': No such file or directory");
+}
+
+TEST_CASE("compact notation: ';' between steps, ',' between true atoms", "[ltlf][read_trace]") {
+  const trace tr = parse_trace_string("a,b;;c");
+  CHECK(tr.propositions() == std::vector<std::string>{"a", "b", "c"});
+  CHECK(rows(tr) == std::vector<std::string>{"110", "000", "001"});
+  CHECK(rows(parse_trace_string(" { a } ; {} ; \"x y\" ")) ==
+        std::vector<std::string>{"10", "00", "01"});
+  CHECK(rows(parse_trace_string("{}")) == std::vector<std::string>{""});
+  CHECK(rows(parse_trace_string(";")) == std::vector<std::string>{"", ""});
+  const trace fixed = parse_trace_string("b;a", {"a", "b", "c"});
+  CHECK(rows(fixed) == std::vector<std::string>{"010", "100"});
+}
+
+TEST_CASE("compact notation errors name line and column", "[ltlf][read_trace]") {
+  CHECK_THROWS_WITH(parse_trace_string(""), "<trace>:1:1: empty trace (an empty trace has no verdict)");
+  CHECK_THROWS_WITH(parse_trace_string("  \n "), "<trace>:2:2: empty trace (an empty trace has no verdict)");
+  CHECK_THROWS_WITH(parse_trace_string("a,;b"), "<trace>:1:3: expected a proposition after ','");
+  CHECK_THROWS_WITH(parse_trace_string("a;B"), "<trace>:1:3: expected a proposition name, found character 'B'");
+  CHECK_THROWS_WITH(parse_trace_string("a b"), "<trace>:1:3: expected ',' or ';', found character 'b'");
+  CHECK_THROWS_WITH(parse_trace_string("{a;b"), "<trace>:1:3: expected '}'");
+  CHECK_THROWS_WITH(parse_trace_string("a}"), "<trace>:1:2: unmatched '}'");
+  CHECK_THROWS_WITH(parse_trace_string("\"ab"), "<trace>:1:1: unterminated quoted proposition");
+  CHECK_THROWS_WITH(parse_trace_string("a;\nb,p11", {"a", "b", "p1"}),
+                    "<trace>:2:3: proposition 'p11' is not one of [a, b, p1]");
+}
+
+TEST_CASE("to_string(trace) reads back as the same trace", "[ltlf][read_trace]") {
+  const trace tr = parse_trace_string("a,\"x \\\" y\";;b,a;{}", {"a", "b", "x \" y"});
+  CHECK(to_string(tr) == "{a,\"x \\\" y\"};{};{a,b};{}");
+  CHECK(parse_trace_string(to_string(tr), tr.propositions()) == tr);
+}

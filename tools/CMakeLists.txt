@@ -1,0 +1,6 @@
+add_executable(ltldiff_cli ltldiff/main.cpp ltldiff/args.cpp ltldiff/ltlf_commands.cpp)
+set_target_properties(ltldiff_cli PROPERTIES OUTPUT_NAME ltldiff)
+target_link_libraries(ltldiff_cli PRIVATE ltldiff::ltldiff ltldiff_strict)
+if(LTLDIFF_INSTALL)
+  install(TARGETS ltldiff_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,0 +1,43 @@
+// tools/ltldiff/args.hpp — the small argument reader shared by the ltldiff subcommands.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ltldiff/error.hpp"
+
+namespace ltldiff::cli {
+
+// Thrown for a command line that does not fit the command: printed with the usage, exit 2.
+class usage_error : public ltldiff::error {
+ public:
+  using ltldiff::error::error;
+};
+
+// Flags and options are declared by the command before it reads positionals, so an unknown
+// `--flag` is reported instead of being taken for a formula.
+class args {
+ public:
+  args(std::string command, std::span<char*> argv);
+
+  // True if `--name` was given (and consumes it).
+  bool flag(std::string_view name);
+  // The value of `name VALUE` (consumed), if given.
+  std::optional<std::string> option(std::string_view name);
+  // The remaining positionals; throws usage_error for leftover options or a wrong count.
+  std::vector<std::string> positionals(std::size_t min, std::size_t max);
+
+  [[nodiscard]] const std::string& command() const noexcept { return command_; }
+
+ private:
+  std::string command_;
+  std::vector<std::string> items_;
+};
+
+// Reads a whole file, or standard input for "-"; errors name the file.
+std::string read_file(const std::string& path);
+
+}  // namespace ltldiff::cli

@@ -1,0 +1,44 @@
+// tools/ltldiff/commands.hpp — the ltldiff subcommands. Each returns the process exit code.
+#pragma once
+
+#include <string_view>
+
+#include "args.hpp"
+
+namespace ltldiff::cli {
+
+struct command {
+  std::string_view name;
+  std::string_view summary;
+  std::string_view usage;  // full help text of the command
+  int (*run)(args&);
+};
+
+int run_parse(args&);
+int run_check(args&);
+
+inline constexpr command commands[] = {
+    {"parse", "print a formula in normal form",
+     "usage: ltldiff parse (FORMULA | -f FILE) [--full-parens]\n"
+     "\n"
+     "Parses an LTLf formula and prints it with canonical operators and minimal\n"
+     "parentheses (every compound operand parenthesised with --full-parens).\n"
+     "  -f FILE         read the formula from FILE ('-' for standard input)\n"
+     "  --full-parens   parenthesise every compound operand\n"
+     "Exit status: 0 parsed, 2 error (the message shows the place with a caret).\n",
+     run_parse},
+    {"check", "check a formula on a finite trace",
+     "usage: ltldiff check (FORMULA | -f FILE) (TRACE.csv | - | --trace STEPS) [--positions]\n"
+     "\n"
+     "Prints 'satisfied' or 'violated': does the trace satisfy the formula at step 0?\n"
+     "  TRACE.csv       header row of proposition names, one row of 0/1 per step\n"
+     "  -               the CSV trace on standard input\n"
+     "  --trace STEPS   compact trace: ';' between steps, ',' between true propositions,\n"
+     "                  e.g. 'a,b;;c' (over the formula's propositions)\n"
+     "  -f FILE         read the formula from FILE\n"
+     "  --positions     print '<step> <verdict>' for every step instead\n"
+     "Exit status: 0 satisfied, 1 violated, 2 error.\n",
+     run_check},
+};
+
+}  // namespace ltldiff::cli

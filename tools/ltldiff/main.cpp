@@ -1,0 +1,57 @@
+// ltldiff — command-line front end of the library.
+#include <iostream>
+#include <span>
+#include <string_view>
+
+#include "commands.hpp"
+
+namespace {
+
+constexpr std::string_view version = "0.1.0";
+
+void print_help(std::ostream& out) {
+  out << "usage: ltldiff <command> [arguments]   (ltldiff <command> --help for details)\n\n"
+         "LTLf specifications for robot learning and multi-agent diffusion policies.\n\n"
+         "commands:\n";
+  for (const auto& c : ltldiff::cli::commands)
+    out << "  " << c.name << std::string(10 - c.name.size(), ' ') << c.summary << '\n';
+  out << "\nExit status: 0 success (or satisfied), 1 violated, 2 error.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::span<char*> all(argv + 1, static_cast<std::size_t>(argc - 1));
+  if (all.empty()) {
+    print_help(std::cerr);
+    return 2;
+  }
+  const std::string_view name = all[0];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_help(std::cout);
+    return 0;
+  }
+  if (name == "--version") {
+    std::cout << "ltldiff " << version << '\n';
+    return 0;
+  }
+  for (const auto& c : ltldiff::cli::commands) {
+    if (c.name != name) continue;
+    ltldiff::cli::args a(std::string(name), all.subspan(1));
+    if (a.flag("--help") || a.flag("-h")) {
+      std::cout << c.usage;
+      return 0;
+    }
+    try {
+      return c.run(a);
+    } catch (const ltldiff::cli::usage_error& e) {
+      std::cerr << "ltldiff " << name << ": " << e.what() << "\n\n" << c.usage;
+    } catch (const std::exception& e) {
+      std::cerr << "ltldiff " << name << ": " << e.what() << '\n';
+    }
+    return 2;
+  }
+  std::cerr << "ltldiff: unknown command '" << name << "'\n\n";
+  print_help(std::cerr);
+  return 2;
+}
