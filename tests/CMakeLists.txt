@@ -15,8 +15,9 @@ function(ltldiff_add_tests name)
 endfunction()
 
 ltldiff_add_tests(ltlf_tests
-  ltlf/formula.cpp ltlf/parse.cpp ltlf/print.cpp ltlf/trace.cpp ltlf/read_trace.cpp
-  ltlf/naive.cpp ltlf/evaluate.cpp ltlf/paper_formulas.cpp)
+  ltlf/instantiations.cpp ltlf/op.cpp ltlf/formula.cpp ltlf/parse.cpp ltlf/print.cpp
+  ltlf/trace.cpp ltlf/read_trace.cpp ltlf/program.cpp ltlf/naive.cpp ltlf/evaluate.cpp
+  ltlf/paper_formulas.cpp)
 
 add_subdirectory(cli)
 

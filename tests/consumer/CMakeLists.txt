@@ -21,3 +21,4 @@ target_link_libraries(core_only PRIVATE ltldiff::ltlf)
 # Everything.
 add_executable(everything main.cpp)
 target_link_libraries(everything PRIVATE ltldiff::ltldiff)
+target_compile_definitions(everything PRIVATE LTLDIFF_CONSUMER_EVERYTHING)

@@ -147,13 +147,6 @@ TEST_CASE("the evaluator binds atoms by name, whatever the column order", "[ltlf
   CHECK(ev.code().atoms() == std::vector<std::string>{"a", "b"});
 }
 
-TEST_CASE("a shared subformula is evaluated once", "[ltlf][evaluate]") {
-  formula_store s;
-  const program p(s, parse(s, "G(!p3 -> (!p3 U p1)) & G(p1 -> X(F p2)) & G(p2 -> F p3)"));
-  // p1 p2 p3 !p3 U G -> G  p1->.. F X G  p2->F.. : 16 unique nodes.
-  CHECK(p.size() == 16);
-}
-
 TEST_CASE("deep formulas evaluate without recursion", "[ltlf][evaluate]") {
   formula_store s;
   formula f = s.atom("a");

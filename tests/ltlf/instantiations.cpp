@@ -1,0 +1,5 @@
+// Explicit instantiations: every member of the module's class templates compiles, once.
+#include "ltldiff/ltlf.hpp"
+
+template class ltldiff::ltlf::basic_formula_store<std::string>;
+template class ltldiff::ltlf::detail::naive_evaluator<std::string>;
