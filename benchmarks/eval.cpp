@@ -8,7 +8,10 @@
 #include <map>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include <unistd.h>
 
 #include "ltldiff/ltlf.hpp"
 #include "paper_formulas.hpp"
@@ -113,6 +116,7 @@ BENCHMARK(BM_eval_batch)->Apply(sizes);
 // Console output as usual, plus the node-steps/s of every run for the ratio table.
 class ratio_reporter : public benchmark::ConsoleReporter {
  public:
+  explicit ratio_reporter(bool color) : ConsoleReporter(color ? OO_ColorTabular : OO_Tabular) {}
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs)
@@ -128,9 +132,11 @@ class ratio_reporter : public benchmark::ConsoleReporter {
         const double nv = get("BM_eval_naive" + args), bp = get("BM_eval_bitparallel" + args),
                      ba = get("BM_eval_batch" + args);
         if (nv == 0 && bp == 0 && ba == 0) continue;
-        std::printf("%-8s %9s %14.3g %14.3g %14.3g %9.0fx %9.0fx\n",
-                    set[0] == '0' ? "paper" : "random", T, nv, bp, ba, nv ? bp / nv : 0.0,
-                    nv ? ba / nv : 0.0);
+        const auto ratio = [nv](double x) {
+          return nv && x ? std::to_string(static_cast<long>(x / nv + 0.5)) + "x" : std::string("-");
+        };
+        std::printf("%-8s %9s %14.3g %14.3g %14.3g %10s %10s\n", set[0] == '0' ? "paper" : "random",
+                    T, nv, bp, ba, ratio(bp).c_str(), ratio(ba).c_str());
       }
   }
 
@@ -146,9 +152,13 @@ class ratio_reporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Colour only on a terminal, and never with --benchmark_color=false.
+  bool color = isatty(fileno(stdout)) != 0;
+  for (int i = 1; i < argc; ++i)
+    if (std::string_view(argv[i]) == "--benchmark_color=false") color = false;
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  ratio_reporter reporter;
+  ratio_reporter reporter(color);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.print_ratios();
   benchmark::Shutdown();

@@ -136,6 +136,12 @@ TEST_CASE("batch verdicts equal single-trace verdicts, equal or mixed lengths",
   }
 }
 
+TEST_CASE("an empty batch has no verdicts", "[ltlf][evaluate]") {
+  formula_store s;
+  evaluator ev(s, parse(s, "F a"));
+  CHECK(ev.holds(trace_batch({"a"}, {})).empty());
+}
+
 TEST_CASE("the evaluator binds atoms by name, whatever the column order", "[ltlf][evaluate]") {
   formula_store s;
   evaluator ev(s, parse(s, "a U b"));

@@ -48,7 +48,8 @@ TEST_CASE("make rejects the wrong number of operands", "[ltlf][formula]") {
   const formula a = s.atom("a");
   CHECK_THROWS_WITH(s.make(op::until, a), "ltlf: operator 'U' takes 2 operand(s)");
   CHECK_THROWS_WITH(s.make(op::not_, a, a), "ltlf: operator '!' takes 1 operand(s)");
-  CHECK_THROWS_AS(s.make(op::atom, a), ltldiff::error);
+  CHECK_THROWS_WITH(s.make(op::atom, a), "ltlf: make() builds operators; use atom() or constant()");
+  CHECK_THROWS_WITH(s.make(op::until, a, formula{}), "ltlf: operator 'U' takes 2 operand(s)");
 }
 
 TEST_CASE("a store moves without invalidating its formulas", "[ltlf][formula]") {

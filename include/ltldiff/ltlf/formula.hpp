@@ -160,7 +160,8 @@ class basic_formula_store : public detail::node_store {
   // A unary or binary operator applied to operands from this store.
   [[nodiscard]] formula make(op kind, formula a, formula b = {}) {
     const int n = ltlf::arity(kind);
-    if (n == 0 || !a || (n == 2) != static_cast<bool>(b))
+    if (n == 0) throw error("ltlf: make() builds operators; use atom() or constant()");
+    if (!a || (n == 2) != static_cast<bool>(b))
       throw error("ltlf: operator '" + std::string(symbol(kind)) + "' takes " +
                   std::to_string(n) + " operand(s)");
     return make_node(kind, 0, a, b);

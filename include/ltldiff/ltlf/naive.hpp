@@ -37,11 +37,7 @@ class naive_evaluator {
       case op::atom: {
         const std::string name = store_.atom_name(f);
         const auto column = trace_.find(name);
-        if (!column)
-          throw proposition_error("formula proposition '" + name +
-                                      "' is not among the trace's propositions " +
-                                      join_names(trace_.propositions()),
-                                  name);
+        if (!column) throw missing_proposition(name, trace_.propositions());
         for (std::size_t t = 0; t < T; ++t) v[t] = trace_.get(*column, t);
         break;
       }

@@ -62,11 +62,7 @@ class program {
     for (const std::string& a : atoms_) {
       std::size_t c = 0;
       while (c < propositions.size() && propositions[c] != a) ++c;
-      if (c == propositions.size())
-        throw proposition_error("formula proposition '" + a +
-                                    "' is not among the trace's propositions " +
-                                    detail::join_names(propositions),
-                                a);
+      if (c == propositions.size()) throw detail::missing_proposition(a, propositions);
       columns.push_back(c);
     }
     return columns;

@@ -24,6 +24,15 @@ namespace detail {
   return s + "]";
 }
 
+// The error for a formula atom that the evaluated data does not provide.
+[[nodiscard]] inline proposition_error missing_proposition(const std::string& name,
+                                                           std::span<const std::string> props) {
+  return proposition_error(
+      "formula proposition '" + name + "' is not among the trace's propositions " +
+          join_names(props),
+      name);
+}
+
 inline void check_propositions(std::span<const std::string> names) {
   std::unordered_set<std::string_view> seen;
   for (const std::string& n : names) {

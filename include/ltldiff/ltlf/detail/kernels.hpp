@@ -13,6 +13,36 @@
 
 namespace ltldiff::ltlf::detail {
 
+// Operators that act step by step, the same in both layouts (a word is 64 steps of one trace,
+// or one step of 64 traces). Returns false for the others.
+inline bool apply_pointwise(op k, word* out, const word* a, const word* b, std::size_t n) noexcept {
+  switch (k) {
+    case op::true_:
+      std::fill_n(out, n, ~word{0});
+      return true;
+    case op::false_:
+      std::fill_n(out, n, word{0});
+      return true;
+    case op::not_:
+      for (std::size_t j = 0; j < n; ++j) out[j] = ~a[j];
+      return true;
+    case op::and_:
+      for (std::size_t j = 0; j < n; ++j) out[j] = a[j] & b[j];
+      return true;
+    case op::or_:
+      for (std::size_t j = 0; j < n; ++j) out[j] = a[j] | b[j];
+      return true;
+    case op::implies:
+      for (std::size_t j = 0; j < n; ++j) out[j] = ~a[j] | b[j];
+      return true;
+    case op::equiv:
+      for (std::size_t j = 0; j < n; ++j) out[j] = ~(a[j] ^ b[j]);
+      return true;
+    default:
+      return false;
+  }
+}
+
 // Value of U, F, W, G, R "one step past the end" in the form the carry chain computes:
 // a U b, F a and ¬(a R b) = ¬a U ¬b are false there, a W b and G a are true.
 [[nodiscard]] constexpr bool end_value(op k) noexcept {
@@ -22,10 +52,11 @@ namespace ltldiff::ltlf::detail {
 // The backward recursion v(t) = y(t) | (x(t) & v(t+1)) over a block of words, as binary
 // addition: with x ⊇ y, the carry into bit k+1 of x + y + carry_in is exactly v at bit k
 // (generate = y, propagate = x & ~y). Words run from later steps (higher index) to earlier.
-// `fix_last(x, y)` adjusts the trace's final word (padding mask, end-of-trace injection).
+// In the trace's final word (`has_last`, index n - 1) the inputs are cut to `last_mask` and
+// `inject` adds a generate bit at step T for operators whose end value is true.
 template <class XY>
-inline word carry_chain(word* out, std::size_t n, word carry, XY xy, bool complement,
-                        bool has_last, word last_mask, word inject) noexcept {
+inline word carry_chain(word* out, std::size_t n, word carry, XY xy, bool complement, bool has_last,
+                        word last_mask, word inject) noexcept {
   for (std::size_t j = n; j-- > 0;) {
     word x, y;
     xy(j, x, y);
@@ -48,9 +79,8 @@ inline word carry_chain(word* out, std::size_t n, word carry, XY xy, bool comple
 // of the later block (`next`, for X) and its carry (for U, R, W, F, G), so memory is
 // O(|code| · block) whatever the trace length. Writes the root's words to `all_steps` if given.
 // Returns the verdict at step 0.
-inline bool run_bitparallel(std::span<const instruction> code,
-                            std::span<const std::size_t> columns, const trace& tr,
-                            std::vector<word>& scratch, std::vector<word>& next,
+inline bool run_bitparallel(std::span<const instruction> code, std::span<const std::size_t> columns,
+                            const trace& tr, std::vector<word>& scratch, std::vector<word>& next,
                             std::vector<word>& carry, std::vector<word>* all_steps) {
   const std::size_t T = tr.length(), W = word_count(T), m = code.size();
   const std::size_t block = std::min<std::size_t>(64, W);  // words per instruction and block
@@ -71,48 +101,43 @@ inline bool run_bitparallel(std::span<const instruction> code,
       const word* a = scratch.data() + ins.a * block;
       const word* b = scratch.data() + ins.b * block;
       const word inject = end_value(ins.kind) ? end_inject : 0;
-      switch (ins.kind) {
-        case op::true_: std::fill_n(out, n, ~word{0}); break;
-        case op::false_: std::fill_n(out, n, word{0}); break;
-        case op::atom: std::memcpy(out, tr.row(columns[ins.a]).data() + w0, n * sizeof(word)); break;
-        case op::not_: for (std::size_t j = 0; j < n; ++j) out[j] = ~a[j]; break;
-        case op::and_: for (std::size_t j = 0; j < n; ++j) out[j] = a[j] & b[j]; break;
-        case op::or_: for (std::size_t j = 0; j < n; ++j) out[j] = a[j] | b[j]; break;
-        case op::implies: for (std::size_t j = 0; j < n; ++j) out[j] = ~a[j] | b[j]; break;
-        case op::equiv: for (std::size_t j = 0; j < n; ++j) out[j] = ~(a[j] ^ b[j]); break;
-        case op::next:
-        case op::weak_next:
-          // X: step t reads step t+1, one bit lower or the top bit of the next word.
-          for (std::size_t j = 0; j + 1 < n; ++j) out[j] = (a[j] << 1) | (a[j + 1] >> 63);
-          out[n - 1] = (a[n - 1] << 1) | (next[ins.a] >> 63);
-          if (ins.kind == op::weak_next && has_last) out[n - 1] |= last_step;
-          break;
-        case op::until:
-          carry[i] = carry_chain(out, n, carry[i], [&](std::size_t j, word& x, word& y) {
-            x = a[j] | b[j], y = b[j];
-          }, false, has_last, last_mask, inject);
-          break;
-        case op::weak_until:
-          carry[i] = carry_chain(out, n, carry[i], [&](std::size_t j, word& x, word& y) {
-            x = a[j] | b[j], y = b[j];
-          }, false, has_last, last_mask, inject);
-          break;
-        case op::eventually:
-          carry[i] = carry_chain(out, n, carry[i], [&](std::size_t j, word& x, word& y) {
-            x = ~word{0}, y = a[j];
-          }, false, has_last, last_mask, inject);
-          break;
-        case op::always:
-          carry[i] = carry_chain(out, n, carry[i], [&](std::size_t j, word& x, word& y) {
-            x = a[j], y = 0;
-          }, false, has_last, last_mask, inject);
-          break;
-        case op::release:  // a R b = ¬(¬a U ¬b)
-          carry[i] = carry_chain(out, n, carry[i], [&](std::size_t j, word& x, word& y) {
-            x = ~(a[j] & b[j]), y = ~b[j];
-          }, true, has_last, last_mask, inject);
-          break;
-      }
+      if (!apply_pointwise(ins.kind, out, a, b, n)) switch (ins.kind) {
+          case op::atom:
+            std::memcpy(out, tr.row(columns[ins.a]).data() + w0, n * sizeof(word));
+            break;
+          case op::next:
+          case op::weak_next:
+            // X: step t reads step t+1, one bit lower or the top bit of the next word.
+            for (std::size_t j = 0; j + 1 < n; ++j) out[j] = (a[j] << 1) | (a[j + 1] >> 63);
+            out[n - 1] = (a[n - 1] << 1) | (next[ins.a] >> 63);
+            if (ins.kind == op::weak_next && has_last) out[n - 1] |= last_step;
+            break;
+          case op::until:  // U and W differ only in their end value
+          case op::weak_until:
+            carry[i] = carry_chain(
+                out, n, carry[i],
+                [&](std::size_t j, word& x, word& y) { x = a[j] | b[j], y = b[j]; }, false,
+                has_last, last_mask, inject);
+            break;
+          case op::eventually:
+            carry[i] = carry_chain(
+                out, n, carry[i], [&](std::size_t j, word& x, word& y) { x = ~word{0}, y = a[j]; },
+                false, has_last, last_mask, inject);
+            break;
+          case op::always:
+            carry[i] = carry_chain(
+                out, n, carry[i], [&](std::size_t j, word& x, word& y) { x = a[j], y = 0; }, false,
+                has_last, last_mask, inject);
+            break;
+          case op::release:  // a R b = ¬(¬a U ¬b)
+            carry[i] = carry_chain(
+                out, n, carry[i],
+                [&](std::size_t j, word& x, word& y) { x = ~(a[j] & b[j]), y = ~b[j]; }, true,
+                has_last, last_mask, inject);
+            break;
+          default:
+            break;
+        }
       if (has_last) out[n - 1] &= last_mask;  // keep padding zero
     }
     for (std::size_t i = 0; i < m; ++i) next[i] = scratch[i * block];
@@ -145,7 +170,8 @@ inline std::vector<bool> run_batch(std::span<const instruction> code,
     const std::size_t first = g * trace_batch::lanes_per_group;
     const std::size_t lanes = std::min(trace_batch::lanes_per_group, batch.size() - first);
     len.clear();
-    for (std::size_t s = 0; s < lanes; ++s) len.push_back(batch.length(batch.lane_of_slot(first + s)));
+    for (std::size_t s = 0; s < lanes; ++s)
+      len.push_back(batch.length(batch.lane_of_slot(first + s)));
     for (std::size_t i = 0; i < m; ++i) {
       next[i] = 0;
       carry[i] = (end_value(code[i].kind) || code[i].kind == op::release) ? ~word{0} : 0;
@@ -165,41 +191,38 @@ inline std::vector<bool> run_batch(std::span<const instruction> code,
         const word* a = scratch.data() + ins.a * block;
         const word* b = scratch.data() + ins.b * block;
         word c = carry[i];
-        switch (ins.kind) {
-          case op::true_: std::fill_n(out, n, ~word{0}); break;
-          case op::false_: std::fill_n(out, n, word{0}); break;
-          case op::atom:
-            std::memcpy(out, batch.step_words(g, columns[ins.a]).data() + t0, n * sizeof(word));
-            break;
-          case op::not_: for (std::size_t j = 0; j < n; ++j) out[j] = ~a[j]; break;
-          case op::and_: for (std::size_t j = 0; j < n; ++j) out[j] = a[j] & b[j]; break;
-          case op::or_: for (std::size_t j = 0; j < n; ++j) out[j] = a[j] | b[j]; break;
-          case op::implies: for (std::size_t j = 0; j < n; ++j) out[j] = ~a[j] | b[j]; break;
-          case op::equiv: for (std::size_t j = 0; j < n; ++j) out[j] = ~(a[j] ^ b[j]); break;
-          case op::next:
-            for (std::size_t j = 0; j < n; ++j)
-              out[j] = (j + 1 < n ? a[j + 1] : next[ins.a]) & alive[j + 1];
-            break;
-          case op::weak_next:
-            for (std::size_t j = 0; j < n; ++j)
-              out[j] = (j + 1 < n ? a[j + 1] : next[ins.a]) | ~alive[j + 1];
-            break;
-          case op::until:
-            for (std::size_t j = n; j-- > 0;) out[j] = c = (alive[j] & (b[j] | (a[j] & c)));
-            break;
-          case op::eventually:
-            for (std::size_t j = n; j-- > 0;) out[j] = c = (alive[j] & (a[j] | c));
-            break;
-          case op::weak_until:
-            for (std::size_t j = n; j-- > 0;) out[j] = c = (alive[j] & (b[j] | (a[j] & c))) | ~alive[j];
-            break;
-          case op::always:
-            for (std::size_t j = n; j-- > 0;) out[j] = c = (alive[j] & a[j] & c) | ~alive[j];
-            break;
-          case op::release:
-            for (std::size_t j = n; j-- > 0;) out[j] = c = (alive[j] & b[j] & (a[j] | c)) | ~alive[j];
-            break;
-        }
+        if (!apply_pointwise(ins.kind, out, a, b, n)) switch (ins.kind) {
+            case op::atom:
+              std::memcpy(out, batch.step_words(g, columns[ins.a]).data() + t0, n * sizeof(word));
+              break;
+            case op::next:
+              for (std::size_t j = 0; j < n; ++j)
+                out[j] = (j + 1 < n ? a[j + 1] : next[ins.a]) & alive[j + 1];
+              break;
+            case op::weak_next:
+              for (std::size_t j = 0; j < n; ++j)
+                out[j] = (j + 1 < n ? a[j + 1] : next[ins.a]) | ~alive[j + 1];
+              break;
+            case op::until:
+              for (std::size_t j = n; j-- > 0;) out[j] = c = (alive[j] & (b[j] | (a[j] & c)));
+              break;
+            case op::eventually:
+              for (std::size_t j = n; j-- > 0;) out[j] = c = (alive[j] & (a[j] | c));
+              break;
+            case op::weak_until:
+              for (std::size_t j = n; j-- > 0;)
+                out[j] = c = (alive[j] & (b[j] | (a[j] & c))) | ~alive[j];
+              break;
+            case op::always:
+              for (std::size_t j = n; j-- > 0;) out[j] = c = (alive[j] & a[j] & c) | ~alive[j];
+              break;
+            case op::release:
+              for (std::size_t j = n; j-- > 0;)
+                out[j] = c = (alive[j] & b[j] & (a[j] | c)) | ~alive[j];
+              break;
+            default:
+              break;
+          }
         carry[i] = c;
       }
       for (std::size_t i = 0; i < m; ++i) next[i] = scratch[i * block];
