@@ -63,6 +63,20 @@ class proposition_error : public error {
   std::string proposition_;
 };
 
+// A size that does not fit: an embedding longer than its dimension, a tensor of the wrong
+// shape. `needed()` and `available()` say by how much.
+class dimension_error : public error {
+ public:
+  dimension_error(const std::string& message, std::size_t needed, std::size_t available)
+      : error(message), needed_(needed), available_(available) {}
+  [[nodiscard]] std::size_t needed() const noexcept { return needed_; }
+  [[nodiscard]] std::size_t available() const noexcept { return available_; }
+
+ private:
+  std::size_t needed_;
+  std::size_t available_;
+};
+
 inline parse_error parse_error::create(std::string_view input, std::size_t byte,
                                        std::string_view reason) {
   if (byte > input.size()) byte = input.size();

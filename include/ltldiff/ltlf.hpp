@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ltldiff/error.hpp"
+#include "ltldiff/ltlf/embedding.hpp"
 #include "ltldiff/ltlf/evaluate.hpp"
 #include "ltldiff/ltlf/formula.hpp"
 #include "ltldiff/ltlf/naive.hpp"
@@ -10,4 +11,5 @@
 #include "ltldiff/ltlf/print.hpp"
 #include "ltldiff/ltlf/program.hpp"
 #include "ltldiff/ltlf/read_trace.hpp"
+#include "ltldiff/ltlf/rewrite.hpp"
 #include "ltldiff/ltlf/trace.hpp"

@@ -80,6 +80,17 @@ open(sys.argv[1], "w").write("a & " * 300000 + "b\n")
 PY
 expect check-long-formula 0 satisfied '' -- "$bin" check -f "$tmp/long.ltl" --trace 'a,b'
 
+expect embed-csv 0 '1,0,0,0,0,0,0,0,1,0,0,0' '' -- "$bin" embed 'F a' --props a,b --dim 12
+expect embed-json 0 '[0,0,0,1,0,0,0,0,0.5,0,0,0,0,0,0,0.5,0,0.5,0,0]' '' -- \
+  "$bin" embed 'a U !b' --props a,b --dim 20 --format json
+expect embed-default-dim 0 128 '' -- bash -c "\"$bin\" embed 'G(p1 -> X F p2)' --props p1,p2 | tr ',' '\\n' | wc -l"
+expect embed-overflow 2 '' 'embedding: the formula needs 129 dimensions, more than the 128 available' -- \
+  "$bin" embed 'F F F F F F F F F F F F F F F F a' --props a
+expect embed-unknown-prop 2 '' "formula proposition 'q' is not among the task's propositions [a, b]" -- \
+  "$bin" embed 'F q' --props a,b
+expect embed-no-props 2 '' 'missing --props' -- "$bin" embed 'F a'
+expect embed-bad-format 2 '' "--format must be csv or json, not 'xml'" -- "$bin" embed 'F a' --props a --format xml
+
 # Every paper formula parses and prints back to itself.
 grep '^formula = ' "$data/paper_formulas.txt" | sed 's/^formula = //' | while IFS= read -r f; do
   once=$("$bin" parse "$f") && twice=$("$bin" parse "$once") && [[ $once == "$twice" ]] ||

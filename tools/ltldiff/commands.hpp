@@ -16,6 +16,7 @@ struct command {
 
 int run_parse(args&);
 int run_check(args&);
+int run_embed(args&);
 
 inline constexpr command commands[] = {
     {"parse", "print a formula in normal form",
@@ -39,6 +40,19 @@ inline constexpr command commands[] = {
      "  --positions     print '<step> <verdict>' for every step instead\n"
      "Exit status: 0 satisfied, 1 violated, 2 error.\n",
      run_check},
+    {"embed", "the paper's AST embedding of a formula",
+     "usage: ltldiff embed (FORMULA | -f FILE) --props P1,P2,... [--dim 128] [--format csv|json]\n"
+     "\n"
+     "Prints the fixed-length vector z of the paper's Eq. 4-6: leaves one-hot over the\n"
+     "propositions in the order given, internal nodes [one-hot(F G X U & | -> !) | mean of\n"
+     "children], & and | chains flattened, zero-padded to --dim. Operators outside those\n"
+     "eight are rewritten first (docs/embedding.md).\n"
+     "  --props LIST    the task's propositions, comma-separated, in declared order\n"
+     "  --dim N         length of the vector (default 128)\n"
+     "  --format F      csv (one line, default) or json (an array)\n"
+     "  -f FILE         read the formula from FILE\n"
+     "Exit status: 0 printed, 2 error (e.g. the formula needs more than --dim entries).\n",
+     run_embed},
 };
 
 }  // namespace ltldiff::cli

@@ -1,4 +1,5 @@
 // ltldiff parse / check.
+#include <charconv>
 #include <iostream>
 
 #include "commands.hpp"
@@ -61,6 +62,42 @@ int run_check(args& a) {
   const bool ok = ev.holds(tr);
   std::cout << (ok ? "satisfied" : "violated") << '\n';
   return ok ? 0 : 1;
+}
+
+int run_embed(args& a) {
+  const auto props_text = a.option("--props");
+  const auto dim_text = a.option("--dim");
+  const std::string format = a.option("--format").value_or("csv");
+  const formula_input in(a);
+  std::vector<std::string> pos = a.positionals(in.positionals_taken(), in.positionals_taken());
+  if (!props_text) throw usage_error("missing --props (the task's propositions, comma-separated)");
+  if (format != "csv" && format != "json")
+    throw usage_error("--format must be csv or json, not '" + format + "'");
+  std::size_t dim = ltlf::paper_embedding_dim;
+  if (dim_text) {
+    const char* end = dim_text->data() + dim_text->size();
+    const auto [p, ec] = std::from_chars(dim_text->data(), end, dim);
+    if (ec != std::errc() || p != end || dim == 0)
+      throw usage_error("--dim must be a positive integer, not '" + *dim_text + "'");
+  }
+  std::vector<std::string> props;
+  for (std::size_t begin = 0;;) {
+    const std::size_t comma = props_text->find(',', begin);
+    props.push_back(props_text->substr(begin, comma - begin));
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  ltlf::formula_store store;
+  const std::vector<float> z = ltlf::embed<float>(store, ltlf::parse(store, in.take(pos)), props, dim);
+  std::string out = format == "json" ? "[" : "";
+  char buf[32];
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    if (i) out += ',';
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, z[i]).ptr);
+  }
+  out += format == "json" ? "]\n" : "\n";
+  std::cout << out;
+  return 0;
 }
 
 }  // namespace ltldiff::cli

@@ -24,13 +24,13 @@ namespace detail {
   return s + "]";
 }
 
-// The error for a formula atom that the evaluated data does not provide.
-[[nodiscard]] inline proposition_error missing_proposition(const std::string& name,
-                                                           std::span<const std::string> props) {
-  return proposition_error(
-      "formula proposition '" + name + "' is not among the trace's propositions " +
-          join_names(props),
-      name);
+// The error for a formula atom that the data it meets (a trace, a task) does not provide.
+[[nodiscard]] inline proposition_error missing_proposition(
+    const std::string& name, std::span<const std::string> props,
+    std::string_view whose = "the trace's") {
+  std::string m = "formula proposition '" + name + "' is not among ";
+  m.append(whose).append(" propositions ").append(join_names(props));
+  return proposition_error(m, name);
 }
 
 inline void check_propositions(std::span<const std::string> names) {
