@@ -20,6 +20,7 @@ option(LTLDIFF_INSTALL "Generate the install target" ${LTLDIFF_MAIN_PROJECT})
 include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
 
 # ltldiff::ltlf — the LTLf core, standard library only.
 add_library(ltldiff_ltlf INTERFACE)
@@ -33,7 +34,7 @@ target_include_directories(ltldiff_ltlf INTERFACE
 # ltldiff::ltldiff — everything.
 add_library(ltldiff INTERFACE)
 add_library(ltldiff::ltldiff ALIAS ltldiff)
-target_link_libraries(ltldiff INTERFACE ltldiff_ltlf Eigen3::Eigen)
+target_link_libraries(ltldiff INTERFACE ltldiff_ltlf Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 if(LTLDIFF_MAIN_PROJECT)
   find_program(LTLDIFF_CCACHE ccache)

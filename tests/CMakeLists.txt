@@ -19,6 +19,8 @@ ltldiff_add_tests(ltlf_tests
   ltlf/trace.cpp ltlf/read_trace.cpp ltlf/program.cpp ltlf/naive.cpp ltlf/evaluate.cpp
   ltlf/paper_formulas.cpp ltlf/rewrite.cpp ltlf/embedding.cpp)
 
+ltldiff_add_tests(spec_tests spec/spec.cpp)
+
 add_subdirectory(cli)
 
 # The package seen from outside: a consumer project built against an installed copy

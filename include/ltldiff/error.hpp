@@ -63,6 +63,23 @@ class proposition_error : public error {
   std::string proposition_;
 };
 
+// An invalid task specification. `field()` names the JSON field ("" for the document),
+// line and column (1-based) its place in the text; what() reads
+// "source:line:column: field 'ltl_formula': reason".
+class spec_error : public error {
+ public:
+  spec_error(const std::string& message, std::string field, std::size_t line, std::size_t column)
+      : error(message), field_(std::move(field)), line_(line), column_(column) {}
+  [[nodiscard]] const std::string& field() const noexcept { return field_; }
+  [[nodiscard]] std::size_t line() const noexcept { return line_; }
+  [[nodiscard]] std::size_t column() const noexcept { return column_; }
+
+ private:
+  std::string field_;
+  std::size_t line_;
+  std::size_t column_;
+};
+
 // A size that does not fit: an embedding longer than its dimension, a tensor of the wrong
 // shape. `needed()` and `available()` say by how much.
 class dimension_error : public error {
