@@ -19,7 +19,11 @@ ltldiff_add_tests(ltlf_tests
   ltlf/trace.cpp ltlf/read_trace.cpp ltlf/program.cpp ltlf/naive.cpp ltlf/evaluate.cpp
   ltlf/paper_formulas.cpp ltlf/rewrite.cpp ltlf/embedding.cpp)
 
-ltldiff_add_tests(spec_tests spec/spec.cpp)
+ltldiff_add_tests(spec_tests spec/spec.cpp spec/extract.cpp spec/generate.cpp spec/replay_model.cpp)
+if(LTLDIFF_HAVE_HTTP)
+  ltldiff_add_tests(spec_http_tests spec/chat_model.cpp)
+  target_link_libraries(spec_http_tests PRIVATE ltldiff::http)
+endif()
 
 add_subdirectory(cli)
 

@@ -2,3 +2,4 @@
 #pragma once
 
 #include "ltldiff/ltlf.hpp"
+#include "ltldiff/spec.hpp"

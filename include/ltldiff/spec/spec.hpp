@@ -127,7 +127,7 @@ inline task_spec task_spec::parse(std::string_view text, std::string_view source
     m += reason;
     return spec_error(m, field, pos.line, pos.column);
   };
-  const auto at = [&](std::string_view key, std::optional<std::size_t> element = {}) {
+  const auto at = [&](std::string_view key, std::size_t element = detail::whole_value) {
     return detail::field_offset(text, object, key, element);
   };
 

@@ -54,11 +54,13 @@ struct text_position {
   return i;
 }
 
+inline constexpr std::size_t whole_value = static_cast<std::size_t>(-1);
+
 // Offset of the value of top-level `key` in the object that starts at `object` (or of its
-// n-th element if that value is an array and `element` is given).
+// element-th element if that value is an array and `element` is not whole_value).
 [[nodiscard]] inline std::optional<std::size_t> field_offset(std::string_view t, std::size_t object,
                                                              std::string_view key,
-                                                             std::optional<std::size_t> element = {}) {
+                                                             std::size_t element = whole_value) {
   std::size_t i = skip_space(t, object);
   if (i >= t.size() || t[i] != '{') return std::nullopt;
   for (++i;;) {
@@ -70,12 +72,12 @@ struct text_position {
     if (i >= t.size() || t[i] != ':') return std::nullopt;
     i = skip_space(t, i + 1);
     if (match) {
-      if (!element) return i;
+      if (element == whole_value) return i;
       if (t[i] != '[') return i;
       std::size_t j = i + 1;
       for (std::size_t n = 0;; ++n) {
         j = skip_space(t, j);
-        if (n == *element) return j;
+        if (n == element) return j;
         j = skip_space(t, skip_value(t, j));
         if (j >= t.size() || t[j] != ',') return i;
         ++j;

@@ -1,0 +1,232 @@
+// ltldiff/spec/generate.hpp — the paper's LTLf generator: ask a language model k times,
+// validate every candidate, then re-examine (the model picks one) or fall back to a
+// deterministic choice among semantically equivalent candidates.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "ltldiff/error.hpp"
+#include "ltldiff/ltlf/evaluate.hpp"
+#include "ltldiff/ltlf/trace.hpp"
+#include "ltldiff/spec/extract.hpp"
+#include "ltldiff/spec/prompt.hpp"
+#include "ltldiff/spec/spec.hpp"
+
+namespace ltldiff::spec {
+
+// A language model: any callable std::string(std::string_view system, std::string_view user).
+template <class M>
+concept language_model = requires(M& m, std::string_view s) {
+  { m(s, s) } -> std::convertible_to<std::string>;
+};
+
+enum class candidate_status { kept, duplicate, rejected };
+
+[[nodiscard]] constexpr std::string_view to_string(candidate_status s) noexcept {
+  return s == candidate_status::kept ? "kept" : s == candidate_status::duplicate ? "duplicate" : "rejected";
+}
+
+struct candidate {
+  std::size_t index = 0;  // 1-based, in the order asked
+  std::string answer;     // the model's raw text
+  candidate_status status = candidate_status::rejected;
+  std::string reason;     // why rejected, or which candidate it duplicates
+  std::string formula;    // valid candidates: the resolved formula, canonical form
+  std::size_t group = 0;  // valid candidates: equivalence group, 1-based
+};
+
+struct generation_report {
+  std::vector<candidate> candidates;
+  std::size_t chosen = 0;  // index of the chosen candidate, 0 if none
+  std::string selection;   // how it was chosen
+  std::size_t equivalence_length = 0;  // traces up to this length decided equivalence
+};
+
+struct generation_result {
+  std::optional<task_spec> spec;
+  generation_report report;
+};
+
+struct generate_options {
+  std::size_t k = 10;                 // candidates to ask for (the paper: ten)
+  spec_options validation;            // passed to task_spec::parse
+  bool reexamine = true;              // ask the model to choose among distinct candidates
+  std::size_t equivalence_traces = std::size_t{1} << 18;  // budget of the bounded check
+  std::function<void(const candidate&)> on_candidate;     // progress, after each candidate
+};
+
+namespace detail {
+
+// Verdicts on every trace over `atoms` of length 1..L, the largest L (≤ 8) whose trace count
+// stays within `budget`. Equal signatures = equivalent on all those traces.
+inline std::vector<bool> bounded_signature(task_spec& s, const std::vector<std::string>& atoms,
+                                           std::size_t L) {
+  const std::size_t P = atoms.size();
+  std::vector<std::size_t> lengths;
+  for (std::size_t T = 1; T <= L; ++T) lengths.insert(lengths.end(), std::size_t{1} << (P * T), T);
+  ltlf::trace_batch batch(atoms, lengths);
+  std::size_t lane = 0;
+  for (std::size_t T = 1; T <= L; ++T)
+    for (std::size_t code = 0; code < (std::size_t{1} << (P * T)); ++code, ++lane)
+      for (std::size_t bit = 0; bit < P * T; ++bit)
+        if ((code >> bit) & 1u) batch.set(lane, bit % P, bit / P);
+  return ltlf::evaluator(s.store(), s.formula()).holds(batch);
+}
+
+[[nodiscard]] inline std::size_t bounded_length(std::size_t P, std::size_t budget) {
+  std::size_t L = 0, total = 0;
+  while (L < 8 && P * (L + 1) < 63) {
+    const std::size_t more = std::size_t{1} << (P * (L + 1));
+    if (total + more > budget) break;
+    total += more;
+    ++L;
+  }
+  return L;
+}
+
+// The first whole number in a re-examination answer, if it names one of `count` candidates.
+[[nodiscard]] inline std::optional<std::size_t> chosen_number(std::string_view answer,
+                                                              std::size_t count) {
+  const std::size_t d = answer.find_first_of("0123456789");
+  if (d == std::string_view::npos) return std::nullopt;
+  std::size_t n = 0, i = d;
+  for (; i < answer.size() && answer[i] >= '0' && answer[i] <= '9' && n <= count; ++i)
+    n = n * 10 + static_cast<std::size_t>(answer[i] - '0');
+  if (n < 1 || n > count) return std::nullopt;
+  return n;
+}
+
+}  // namespace detail
+
+// Asks `model` for options.k candidates for the task `description` (the paper's system
+// prompt; the description as the user message, e.g. made by task_description()), keeps the
+// valid ones, and chooses one:
+//  - a single distinct valid candidate is chosen outright;
+//  - otherwise the model re-examines the task and the distinct candidates and names one;
+//  - if that answer is unusable (or options.reexamine is off), the largest group of
+//    equivalent candidates wins (equivalence: the same verdict on every trace up to a small
+//    length, over the same propositions; duplicates count), ties going to the shortest
+//    formula, then to the earliest candidate.
+// A model call that throws rejects that candidate. The report lists every candidate and why.
+template <language_model Model>
+[[nodiscard]] generation_result generate_spec(std::string_view description, Model&& model,
+                                              const generate_options& options = {}) {
+  generation_result result;
+  auto& report = result.report;
+  std::vector<task_spec> specs;            // the kept candidates, in order
+  std::vector<std::size_t> spec_of;        // candidate → index into specs (duplicates too)
+  std::map<std::pair<std::vector<std::string>, std::string>, std::size_t> seen;  // → candidate
+  for (std::size_t i = 1; i <= options.k; ++i) {
+    candidate c;
+    c.index = i;
+    spec_of.push_back(SIZE_MAX);
+    try {
+      try {
+        c.answer = model(paper_system_prompt, description);
+      } catch (const std::exception& e) {
+        throw error(std::string("the model call failed: ") + e.what());
+      }
+      const extracted_json ex = extract_json_object(c.answer);
+      if (!ex.ok()) throw spec_error(ex.reason, "", 0, 0);
+      task_spec s = task_spec::parse(ex.json, "candidate " + std::to_string(i), options.validation);
+      c.formula = s.formula_string();
+      std::vector<std::string> key_props = s.propositions();
+      std::sort(key_props.begin(), key_props.end());
+      auto [it, fresh] = seen.emplace(std::make_pair(key_props, c.formula), i);
+      if (fresh) {
+        c.status = candidate_status::kept;
+        spec_of.back() = specs.size();
+        specs.push_back(std::move(s));
+      } else {
+        c.status = candidate_status::duplicate;
+        c.reason = "the same specification as candidate " + std::to_string(it->second);
+        spec_of.back() = spec_of[it->second - 1];
+      }
+    } catch (const std::exception& e) {
+      c.status = candidate_status::rejected;
+      c.reason = e.what();
+    }
+    report.candidates.push_back(std::move(c));
+    if (options.on_candidate) options.on_candidate(report.candidates.back());
+  }
+  if (specs.empty()) {
+    report.selection = "no valid candidate";
+    return result;
+  }
+
+  // Equivalence groups over the kept specifications.
+  std::vector<std::size_t> group_of(specs.size());
+  {
+    std::map<std::pair<std::vector<std::string>, std::vector<bool>>, std::size_t> groups;
+    for (std::size_t s = 0; s < specs.size(); ++s) {
+      std::vector<std::string> atoms = specs[s].atoms();
+      std::sort(atoms.begin(), atoms.end());
+      const std::size_t L = detail::bounded_length(atoms.size(), options.equivalence_traces);
+      report.equivalence_length = std::max(report.equivalence_length, L);
+      std::vector<bool> sig = L ? detail::bounded_signature(specs[s], atoms, L)
+                                : std::vector<bool>{};
+      if (!L) sig.push_back(s);  // too many propositions for the bounded check: itself only
+      group_of[s] = groups.emplace(std::make_pair(atoms, sig), groups.size() + 1).first->second;
+    }
+  }
+  std::vector<std::size_t> first_kept(specs.size()), group_size(specs.size() + 1, 0);
+  for (auto& c : report.candidates) {
+    if (c.status == candidate_status::rejected) continue;
+    const std::size_t s = spec_of[c.index - 1];
+    c.group = group_of[s];
+    ++group_size[c.group];
+    if (c.status == candidate_status::kept) first_kept[s] = c.index;
+  }
+
+  std::optional<std::size_t> chosen;  // into specs
+  if (specs.size() == 1) {
+    chosen = 0;
+    report.selection = "the only distinct valid candidate";
+  } else if (options.reexamine) {
+    std::vector<std::string> shown;
+    for (const task_spec& s : specs) shown.push_back(s.to_json(-1));
+    std::string answer;
+    try {
+      answer = model(reexamine_system_prompt, reexamine_prompt(description, shown));
+      if (const auto n = detail::chosen_number(answer, specs.size())) {
+        chosen = *n - 1;
+        report.selection = "chosen by the model on re-examination (its option " +
+                           std::to_string(*n) + " of " + std::to_string(specs.size()) + ")";
+      } else {
+        report.selection = "re-examination answer unusable ('" + answer.substr(0, 60) + "'); ";
+      }
+    } catch (const std::exception& e) {
+      report.selection = std::string("re-examination failed (") + e.what() + "); ";
+    }
+  } else {
+    report.selection = "re-examination off; ";
+  }
+  if (!chosen) {
+    std::size_t best = 0;
+    for (std::size_t s = 1; s < specs.size(); ++s) {
+      const auto size = [&](std::size_t x) { return group_size[group_of[x]]; };
+      const auto len = [&](std::size_t x) { return specs[x].formula_string().size(); };
+      if (size(s) > size(best) || (size(s) == size(best) && len(s) < len(best))) best = s;
+    }
+    chosen = best;
+    const auto valid = std::count_if(report.candidates.begin(), report.candidates.end(),
+                                     [](const candidate& c) { return c.status != candidate_status::rejected; });
+    report.selection += "the largest group of equivalent candidates (" +
+                        std::to_string(group_size[group_of[best]]) + " of " +
+                        std::to_string(valid) + " valid), shortest formula";
+  }
+  report.chosen = first_kept[*chosen];
+  result.spec = std::move(specs[*chosen]);
+  return result;
+}
+
+}  // namespace ltldiff::spec
