@@ -1,6 +1,11 @@
-add_executable(ltldiff_cli ltldiff/main.cpp ltldiff/args.cpp ltldiff/ltlf_commands.cpp)
+add_executable(ltldiff_cli ltldiff/main.cpp ltldiff/args.cpp ltldiff/ltlf_commands.cpp
+  ltldiff/spec_commands.cpp)
 set_target_properties(ltldiff_cli PROPERTIES OUTPUT_NAME ltldiff)
 target_link_libraries(ltldiff_cli PRIVATE ltldiff::ltldiff ltldiff_strict)
+if(LTLDIFF_HAVE_HTTP)
+  target_link_libraries(ltldiff_cli PRIVATE ltldiff::http)
+  target_compile_definitions(ltldiff_cli PRIVATE LTLDIFF_HAVE_HTTP=1)
+endif()
 if(LTLDIFF_INSTALL)
   install(TARGETS ltldiff_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

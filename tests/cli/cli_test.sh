@@ -91,6 +91,23 @@ expect embed-unknown-prop 2 '' "formula proposition 'q' is not among the task's 
 expect embed-no-props 2 '' 'missing --props' -- "$bin" embed 'F a'
 expect embed-bad-format 2 '' "--format must be csv or json, not 'xml'" -- "$bin" embed 'F a' --props a --format xml
 
+tasks=$data/tasks
+replay=$data/replays/take_photo.jsonl
+expect generate-replay 0 '' '' -- bash -c "\"$bin\" generate --task-file $tasks/take_photo.txt --replay $replay 2>$tmp/gen.err | grep -q '\"task\": \"Take Photo\"'"
+expect generate-progress 0 '' '' -- bash -c "grep -q '^candidate 3/10: rejected  candidate 3:9:3: malformed JSON' $tmp/gen.err && grep -q '^chose candidate 1: chosen by the model on re-examination (its option 1 of 4)' $tmp/gen.err"
+expect generate-out 0 '' 'wrote' -- "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$replay" --out "$tmp/spec.json"
+expect generate-out-valid 0 '' '' -- bash -c "grep -q '\"ltl_formula\"' $tmp/spec.json"
+expect generate-exhausted 0 '' 'no answer left for call 12 (it holds 11)' -- \
+  "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$replay" -k 12 --out "$tmp/spec2.json"
+expect generate-no-task 2 '' 'missing --task-file FILE' -- "$bin" generate --replay "$replay"
+expect generate-both 2 '' '--replay and --endpoint/--model exclude each other' -- \
+  "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$replay" --endpoint http://127.0.0.1:9
+expect generate-bad-k 2 '' "-k must be a whole number from 1 to 100, not 'ten'" -- \
+  "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$replay" -k ten
+printf '{"answer": "nothing useful"}\n' >"$tmp/bad.jsonl"
+expect generate-none-valid 2 '' 'no valid specification among 1 candidates' -- \
+  "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$tmp/bad.jsonl" -k 1
+
 # Every paper formula parses and prints back to itself.
 grep '^formula = ' "$data/paper_formulas.txt" | sed 's/^formula = //' | while IFS= read -r f; do
   once=$("$bin" parse "$f") && twice=$("$bin" parse "$once") && [[ $once == "$twice" ]] ||

@@ -1,4 +1,5 @@
-# libFuzzer targets (clang): the formula parser and both trace readers. Each also checks a
+# libFuzzer targets (clang): the formula parser, both trace readers, and the specification
+# reader. Each also checks a
 # property on every input it accepts (print/parse round trip, evaluator agreement).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "LTLDIFF_BUILD_FUZZERS needs clang (use the 'fuzz' preset)")
@@ -6,9 +7,9 @@ endif()
 
 set(LTLDIFF_FUZZ_RUNS 200000 CACHE STRING "Executions per fuzz target in the bounded ctest runs")
 
-foreach(target parse trace_csv trace_string)
+foreach(target parse trace_csv trace_string spec)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
-  target_link_libraries(fuzz_${target} PRIVATE ltldiff::ltlf ltldiff_strict)
+  target_link_libraries(fuzz_${target} PRIVATE ltldiff::ltldiff ltldiff_strict)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined
                          -fno-sanitize-recover=all)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)

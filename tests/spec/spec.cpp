@@ -70,6 +70,9 @@ TEST_CASE("specification errors name the field, line and column", "[spec]") {
         "s.json:3:1: malformed JSON: syntax error while parsing object key - unexpected '}'; "
         "expected string literal");
   CHECK(message("[1]") == "s.json:1:1: a specification must be a JSON object");
+  // Found by fuzzing: a number too large for any type is not a syntax error to nlohmann.
+  CHECK(message("{\"task\": \"t\",\n  \"agents\": 7e7777777777}") ==
+        "s.json:2:13: malformed JSON: number overflow parsing '7e7777777777'");
   CHECK(message(R"({"propositions": ["a"], "ltl_formula": "F p1"})") ==
         "s.json:1:1: field 'task': missing (required)");
   CHECK(message(R"({"task": 3, "propositions": ["a"], "ltl_formula": "F p1"})") ==

@@ -17,6 +17,7 @@ struct command {
 int run_parse(args&);
 int run_check(args&);
 int run_embed(args&);
+int run_generate(args&);
 
 inline constexpr command commands[] = {
     {"parse", "print a formula in normal form",
@@ -53,6 +54,24 @@ inline constexpr command commands[] = {
      "  -f FILE         read the formula from FILE\n"
      "Exit status: 0 printed, 2 error (e.g. the formula needs more than --dim entries).\n",
      run_embed},
+    {"generate", "an LTLf specification from a task description, by a language model",
+     "usage: ltldiff generate --task-file T.txt (--endpoint URL --model NAME | --replay FILE)\n"
+     "                        [-k 10] [--out spec.json] [--record FILE]\n"
+     "\n"
+     "Asks the model k times with the paper's prompt, validates each answer, lets the model\n"
+     "re-examine the distinct valid ones (or falls back to the largest group of equivalent\n"
+     "candidates) and prints the chosen {task, propositions, ltl_formula} JSON. One line per\n"
+     "candidate goes to standard error.\n"
+     "  --task-file T   the task description (Task:, Agent:, description, Target Condition:)\n"
+     "  --endpoint URL  an OpenAI-compatible server (default LTLDIFF_LLM_BASE_URL); the API key\n"
+     "                  comes from LTLDIFF_LLM_API_KEY\n"
+     "  --model NAME    the model to ask (default LTLDIFF_LLM_MODEL)\n"
+     "  --replay FILE   answer from recorded answers (JSON Lines) instead of a server\n"
+     "  --record FILE   append every question and answer to FILE, for --replay later\n"
+     "  -k N            candidates to ask for (default 10)\n"
+     "  --out FILE      write the specification to FILE instead of standard output\n"
+     "Exit status: 0 a specification was chosen, 2 none was valid or an error.\n",
+     run_generate},
 };
 
 }  // namespace ltldiff::cli

@@ -106,7 +106,7 @@ class chat_model {
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(reply);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
       throw error("chat model: malformed reply from " + url + ": not JSON (" + e.what() + ")");
     }
     const nlohmann::json* c = nullptr;

@@ -40,6 +40,7 @@ struct candidate {
   std::string answer;     // the model's raw text
   candidate_status status = candidate_status::rejected;
   std::string reason;     // why rejected, or which candidate it duplicates
+  std::string written;    // valid candidates: ltl_formula as the model wrote it
   std::string formula;    // valid candidates: the resolved formula, canonical form
   std::size_t group = 0;  // valid candidates: equivalence group, 1-based
 };
@@ -138,6 +139,7 @@ template <language_model Model>
       const extracted_json ex = extract_json_object(c.answer);
       if (!ex.ok()) throw spec_error(ex.reason, "", 0, 0);
       task_spec s = task_spec::parse(ex.json, "candidate " + std::to_string(i), options.validation);
+      c.written = s.ltl_formula();
       c.formula = s.formula_string();
       std::vector<std::string> key_props = s.propositions();
       std::sort(key_props.begin(), key_props.end());

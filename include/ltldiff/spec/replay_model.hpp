@@ -30,7 +30,7 @@ class replay_model {
       nlohmann::json j;
       try {
         j = nlohmann::json::parse(line);
-      } catch (const nlohmann::json::parse_error& e) {
+      } catch (const nlohmann::json::exception& e) {
         throw error(where(no) + "not JSON (" + e.what() + ")");
       }
       if (!j.is_object() || !j.contains("answer") || !j["answer"].is_string())

@@ -139,6 +139,15 @@ inline task_spec task_spec::parse(std::string_view text, std::string_view source
     if (const auto colon = why.find(": ", why.find("column")); colon != std::string::npos)
       why = why.substr(colon + 2);
     throw fail("", e.byte > 0 ? e.byte - 1 : 0, "malformed JSON: " + why);
+  } catch (const nlohmann::json::exception& e) {
+    // Not a syntax error: a number too large for any type ("number overflow parsing '1e999'").
+    std::string why = e.what();
+    why = why.substr(why.find(']') + 2);
+    std::optional<std::size_t> where;
+    if (const auto q = why.find('\''); q != std::string::npos)
+      if (const auto p = text.find(why.substr(q + 1, why.rfind('\'') - q - 1)); p != std::string_view::npos)
+        where = p;
+    throw fail("", where, "malformed JSON: " + why);
   }
   if (!j.is_object()) throw fail("", {}, "a specification must be a JSON object");
 

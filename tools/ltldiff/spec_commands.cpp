@@ -1,0 +1,92 @@
+// ltldiff generate.
+#include <charconv>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <iostream>
+
+#include "commands.hpp"
+#include "ltldiff/spec.hpp"
+#if LTLDIFF_HAVE_HTTP
+#include "ltldiff/spec/chat_model.hpp"
+#endif
+
+namespace ltldiff::cli {
+
+namespace {
+
+using model_fn = std::function<std::string(std::string_view, std::string_view)>;
+
+model_fn make_model(const std::optional<std::string>& replay, const std::optional<std::string>& url,
+                    const std::optional<std::string>& model_name) {
+  if (replay) {
+    if (url || model_name) throw usage_error("--replay and --endpoint/--model exclude each other");
+    auto m = std::make_shared<spec::replay_model>(*replay);
+    return [m](std::string_view s, std::string_view u) { return (*m)(s, u); };
+  }
+#if LTLDIFF_HAVE_HTTP
+  spec::chat_endpoint e = spec::chat_endpoint_from_environment();
+  if (url) e.base_url = *url;
+  if (model_name) e.model = *model_name;
+  if (e.base_url.empty())
+    throw usage_error("give --replay FILE, or --endpoint URL (or LTLDIFF_LLM_BASE_URL)");
+  auto m = std::make_shared<spec::chat_model>(e);
+  return [m](std::string_view s, std::string_view u) { return (*m)(s, u); };
+#else
+  throw error("this ltldiff was built without HTTP support (install libcpp-httplib-dev and "
+              "reconfigure); use --replay FILE");
+#endif
+}
+
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+}  // namespace
+
+int run_generate(args& a) {
+  const auto task_file = a.option("--task-file");
+  const auto replay = a.option("--replay");
+  const auto url = a.option("--endpoint");
+  const auto model_name = a.option("--model");
+  const auto record = a.option("--record");
+  const auto out = a.option("--out");
+  const auto k_text = a.option("-k");
+  (void)a.positionals(0, 0);
+  if (!task_file) throw usage_error("missing --task-file FILE");
+  spec::generate_options o;
+  if (k_text) {
+    const char* end = k_text->data() + k_text->size();
+    const auto [p, ec] = std::from_chars(k_text->data(), end, o.k);
+    if (ec != std::errc() || p != end || o.k == 0 || o.k > 100)
+      throw usage_error("-k must be a whole number from 1 to 100, not '" + *k_text + "'");
+  }
+  const std::string description = read_file(*task_file);
+  model_fn model = make_model(replay, url, model_name);
+  if (record) {
+    auto rec = std::make_shared<spec::recording_model<model_fn>>(model, *record);
+    model = [rec](std::string_view s, std::string_view u) { return (*rec)(s, u); };
+  }
+  o.on_candidate = [&](const spec::candidate& c) {
+    std::cerr << "candidate " << c.index << '/' << o.k << ": " << spec::to_string(c.status)
+              << std::string(10 - spec::to_string(c.status).size(), ' ')
+              << (c.status == spec::candidate_status::kept ? c.written : first_line(c.reason))
+              << '\n';
+  };
+  spec::generation_result r = spec::generate_spec(description, model, o);
+  if (!r.spec) {
+    std::cerr << "no valid specification among " << o.k << " candidates\n";
+    return 2;
+  }
+  std::cerr << "chose candidate " << r.report.chosen << ": " << r.report.selection << '\n';
+  for (const std::string& w : r.spec->warnings()) std::cerr << "warning: " << w << '\n';
+  const std::string json = r.spec->to_json() + "\n";
+  if (out) {
+    std::ofstream f(*out, std::ios::binary);
+    if (!(f << json)) throw error("cannot write '" + *out + "'");
+    std::cerr << "wrote " << *out << '\n';
+  } else {
+    std::cout << json;
+  }
+  return 0;
+}
+
+}  // namespace ltldiff::cli
