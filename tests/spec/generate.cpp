@@ -1,5 +1,8 @@
 #include "ltldiff/spec/generate.hpp"
 
+#include <fstream>
+#include <iterator>
+
 #include <catch2/catch.hpp>
 
 using namespace ltldiff::spec;
@@ -157,4 +160,10 @@ TEST_CASE("the prompts are the paper's", "[spec][prompt]") {
   CHECK(paper_system_prompt.ends_with("Return only the JSON object.\n"));
   CHECK(task_description("Take Photo", 4, "A camera and an object.", "Aligned.") ==
         "Task: Take Photo\nAgent: 4\nA camera and an object.\n\nTarget Condition:\nAligned.\n");
+}
+
+TEST_CASE("the system prompt in the header is the one in data/prompts", "[spec][prompt]") {
+  std::ifstream in(LTLDIFF_DATA_DIR "/prompts/paper_system_prompt.txt", std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(file == paper_system_prompt);
 }

@@ -9,7 +9,8 @@
 
 namespace ltldiff::spec {
 
-// The paper's system prompt, verbatim.
+// The paper's system prompt, verbatim (also data/prompts/paper_system_prompt.txt; a test keeps
+// the two equal).
 inline constexpr std::string_view paper_system_prompt = R"(You are an expert in robotics and formal methods.
 
 Given a task description, produce ONLY valid JSON with the fields:
