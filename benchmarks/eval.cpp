@@ -11,10 +11,10 @@
 #include <string_view>
 #include <vector>
 
-#include <unistd.h>
 
 #include "ltldiff/ltlf.hpp"
 #include "paper_formulas.hpp"
+#include "ratio_reporter.hpp"
 #include "random_formula.hpp"
 
 namespace {
@@ -113,53 +113,27 @@ BENCHMARK(BM_eval_naive)->Apply(sizes);
 BENCHMARK(BM_eval_bitparallel)->Apply(sizes);
 BENCHMARK(BM_eval_batch)->Apply(sizes);
 
-// Console output as usual, plus the node-steps/s of every run for the ratio table.
-class ratio_reporter : public benchmark::ConsoleReporter {
- public:
-  explicit ratio_reporter(bool color) : ConsoleReporter(color ? OO_ColorTabular : OO_Tabular) {}
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs)
-      if (r.run_type == Run::RT_Iteration && !r.error_occurred)
-        rate_[r.benchmark_name()] = r.counters.at("node_steps_per_s").value;
-  }
-  void print_ratios() const {
-    std::printf("\n%-8s %9s %14s %14s %14s %10s %10s\n", "set", "T", "naive n-s/s",
-                "bitpar n-s/s", "batch n-s/s", "bitpar/nv", "batch/nv");
-    for (const char* set : {"0", "1"})
-      for (const char* T : {"1000", "10000", "1000000"}) {
-        const std::string args = std::string("/set:") + set + "/T:" + T;
-        const double nv = get("BM_eval_naive" + args), bp = get("BM_eval_bitparallel" + args),
-                     ba = get("BM_eval_batch" + args);
-        if (nv == 0 && bp == 0 && ba == 0) continue;
-        const auto ratio = [nv](double x) {
-          return nv && x ? std::to_string(static_cast<long>(x / nv + 0.5)) + "x" : std::string("-");
-        };
-        std::printf("%-8s %9s %14.3g %14.3g %14.3g %10s %10s\n", set[0] == '0' ? "paper" : "random",
-                    T, nv, bp, ba, ratio(bp).c_str(), ratio(ba).c_str());
-      }
-  }
-
- private:
-  double get(const std::string& name) const {
-    for (const auto& [k, v] : rate_)
-      if (k.rfind(name, 0) == 0) return v;
-    return 0;
-  }
-  std::map<std::string, double> rate_;
-};
+void print_ratios(const ltldiff::bench::ratio_reporter& r) {
+  const auto rate = [&](const std::string& name) {
+    const auto* x = r.find(name);
+    return x ? x->counters.at("node_steps_per_s") : 0.0;
+  };
+  std::printf("\n%-8s %9s %14s %14s %14s %10s %10s\n", "set", "T", "naive n-s/s", "bitpar n-s/s",
+              "batch n-s/s", "bitpar/nv", "batch/nv");
+  for (const char* set : {"0", "1"})
+    for (const char* T : {"1000", "10000", "1000000"}) {
+      const std::string args = std::string("/set:") + set + "/T:" + T;
+      const double nv = rate("BM_eval_naive" + args), bp = rate("BM_eval_bitparallel" + args),
+                   ba = rate("BM_eval_batch" + args);
+      if (nv == 0 && bp == 0 && ba == 0) continue;
+      const auto ratio = [nv](double x) {
+        return nv && x ? std::to_string(static_cast<long>(x / nv + 0.5)) + "x" : std::string("-");
+      };
+      std::printf("%-8s %9s %14.3g %14.3g %14.3g %10s %10s\n", set[0] == '0' ? "paper" : "random",
+                  T, nv, bp, ba, ratio(bp).c_str(), ratio(ba).c_str());
+    }
+}
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  // Colour only on a terminal, and never with --benchmark_color=false.
-  bool color = isatty(fileno(stdout)) != 0;
-  for (int i = 1; i < argc; ++i)
-    if (std::string_view(argv[i]) == "--benchmark_color=false") color = false;
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  ratio_reporter reporter(color);
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.print_ratios();
-  benchmark::Shutdown();
-}
+int main(int argc, char** argv) { return ltldiff::bench::run_with_ratios(argc, argv, print_ratios); }

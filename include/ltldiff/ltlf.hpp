@@ -12,4 +12,6 @@
 #include "ltldiff/ltlf/program.hpp"
 #include "ltldiff/ltlf/read_trace.hpp"
 #include "ltldiff/ltlf/rewrite.hpp"
+#include "ltldiff/ltlf/robustness.hpp"
+#include "ltldiff/ltlf/signals.hpp"
 #include "ltldiff/ltlf/trace.hpp"

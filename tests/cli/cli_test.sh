@@ -91,6 +91,19 @@ expect embed-unknown-prop 2 '' "formula proposition 'q' is not among the task's 
 expect embed-no-props 2 '' 'missing --props' -- "$bin" embed 'F a'
 expect embed-bad-format 2 '' "--format must be csv or json, not 'xml'" -- "$bin" embed 'F a' --props a --format xml
 
+printf 'a,b\n1,-2\n-3,4\n0.5,-1\n' >"$tmp/sig.csv"
+expect robustness 0 1 '' -- "$bin" robustness 'a U b' "$tmp/sig.csv"
+expect robustness-inf 0 '-inf' '' -- "$bin" robustness 'X X X a' "$tmp/sig.csv"
+expect robustness-bottom 0 '-7' '' -- "$bin" robustness 'X X X a' "$tmp/sig.csv" --bottom -7
+expect robustness-grad 0 $'-3\na,b\n0,0\n1,0\n0,0' '' -- "$bin" robustness 'X a' "$tmp/sig.csv" --grad
+expect robustness-smooth 0 '' '' -- bash -c "\"$bin\" robustness 'F b' $tmp/sig.csv --smooth 0.01 | grep -q '^4'"
+expect robustness-stdin 0 '1' '' -- bash -c "\"$bin\" robustness 'F(a & !b)' - <$tmp/sig.csv"
+printf 'a,b\n1,x\n' >"$tmp/badsig.csv"
+expect robustness-bad-csv 2 '' "$tmp/badsig.csv:2:3: expected a number for 'b', found 'x'" -- \
+  "$bin" robustness 'F a' "$tmp/badsig.csv"
+expect robustness-bad-smooth 2 '' "--smooth must be a number, not 'warm'" -- \
+  "$bin" robustness 'F a' "$tmp/sig.csv" --smooth warm
+
 tasks=$data/tasks
 replay=$data/replays/take_photo.jsonl
 expect generate-replay 0 '' '' -- bash -c "\"$bin\" generate --task-file $tasks/take_photo.txt --replay $replay 2>$tmp/gen.err | grep -q '\"task\": \"Take Photo\"'"

@@ -18,6 +18,7 @@ int run_parse(args&);
 int run_check(args&);
 int run_embed(args&);
 int run_generate(args&);
+int run_robustness(args&);
 
 inline constexpr command commands[] = {
     {"parse", "print a formula in normal form",
@@ -54,6 +55,18 @@ inline constexpr command commands[] = {
      "  -f FILE         read the formula from FILE\n"
      "Exit status: 0 printed, 2 error (e.g. the formula needs more than --dim entries).\n",
      run_embed},
+    {"robustness", "quantitative satisfaction of a formula on real-valued signals",
+     "usage: ltldiff robustness (FORMULA | -f FILE) SIGNALS.csv [--smooth TEMP] [--bottom B] [--grad]\n"
+     "\n"
+     "Prints the robustness at step 0 ('inf'/'-inf' where the semantics gives them): > 0 means\n"
+     "satisfied, < 0 violated. SIGNALS.csv has a header of proposition names and one row of\n"
+     "real predicate values per step ('-' reads standard input).\n"
+     "  --smooth TEMP   log-sum-exp soft max/min at this temperature (default: exact min/max)\n"
+     "  --bottom B      the value of false and of strong X past the end (default -inf)\n"
+     "  --grad          then print d(robustness)/d(value) as CSV, same header and shape\n"
+     "  -f FILE         read the formula from FILE\n"
+     "Exit status: 0 printed, 2 error.\n",
+     run_robustness},
     {"generate", "an LTLf specification from a task description, by a language model",
      "usage: ltldiff generate --task-file T.txt (--endpoint URL --model NAME | --replay FILE)\n"
      "                        [-k 10] [--out spec.json] [--record FILE]\n"

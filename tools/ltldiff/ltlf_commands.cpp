@@ -1,5 +1,6 @@
 // ltldiff parse / check.
 #include <charconv>
+#include <cmath>
 #include <iostream>
 
 #include "commands.hpp"
@@ -62,6 +63,64 @@ int run_check(args& a) {
   const bool ok = ev.holds(tr);
   std::cout << (ok ? "satisfied" : "violated") << '\n';
   return ok ? 0 : 1;
+}
+
+namespace {
+std::string number(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+double parse_number(const std::string& text, const char* option) {
+  double v = 0;
+  const char* end = text.data() + text.size();
+  const auto [p, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || p != end || std::isnan(v))
+    throw usage_error(std::string(option) + " must be a number, not '" + text + "'");
+  return v;
+}
+}  // namespace
+
+int run_robustness(args& a) {
+  const bool grad = a.flag("--grad");
+  const auto smooth = a.option("--smooth");
+  const auto bottom = a.option("--bottom");
+  const formula_input in(a);
+  std::vector<std::string> pos = a.positionals(in.positionals_taken() + 1, in.positionals_taken() + 1);
+  if (pos.back() == "-" && in.from_stdin())
+    throw usage_error("the formula and the signals cannot both come from standard input");
+  ltlf::robustness_options<double> o;
+  if (smooth) o.temperature = parse_number(*smooth, "--smooth");
+  if (o.temperature < 0) throw usage_error("--smooth must be ≥ 0");
+  if (bottom) o.bottom = parse_number(*bottom, "--bottom");
+  ltlf::formula_store store;
+  const ltlf::formula f = ltlf::parse(store, in.take(pos));
+  const std::string path = pos[0];
+  const ltlf::signal_table<double> table =
+      ltlf::parse_signals_csv(read_file(path), path == "-" ? "<stdin>" : path);
+  ltlf::robustness_evaluator<double> r(store, f);
+  if (!grad) {
+    std::cout << number(r.value(table.view(), o)) << '\n';
+    return 0;
+  }
+  std::vector<double> g(table.values.size());
+  std::string out = number(r.gradient(table.view(), g.data(), o)) + '\n';
+  for (std::size_t p = 0; p < table.propositions.size(); ++p) {
+    if (p) out += ',';
+    const std::string& name = table.propositions[p];
+    if (name.find_first_of(",\"\n") == std::string::npos && name.front() != ' ' && name.back() != ' ') {
+      out += name;
+    } else {  // CSV quoting: "" inside quotes is a quote
+      out += '"';
+      for (char c : name) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+      out += '"';
+    }
+  }
+  out += '\n';
+  for (std::size_t t = 0; t < table.steps(); ++t)
+    for (std::size_t p = 0; p < table.propositions.size(); ++p)
+      out += number(g[t * table.propositions.size() + p]) + (p + 1 == table.propositions.size() ? "\n" : ",");
+  std::cout << out;
+  return 0;
 }
 
 int run_embed(args& a) {
