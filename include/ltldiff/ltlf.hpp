@@ -2,9 +2,11 @@
 #pragma once
 
 #include "ltldiff/error.hpp"
+#include "ltldiff/ltlf/dfa.hpp"
 #include "ltldiff/ltlf/embedding.hpp"
 #include "ltldiff/ltlf/evaluate.hpp"
 #include "ltldiff/ltlf/formula.hpp"
+#include "ltldiff/ltlf/monitor.hpp"
 #include "ltldiff/ltlf/naive.hpp"
 #include "ltldiff/ltlf/op.hpp"
 #include "ltldiff/ltlf/parse.hpp"

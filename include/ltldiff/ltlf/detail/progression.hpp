@@ -1,0 +1,273 @@
+// ltldiff/ltlf/detail/progression.hpp — formula progression for LTLf: negation normal form,
+// ACI-normalised Boolean connectives, one-step progression over a concrete letter (for the
+// monitor) and over all letters at once with BDD guards (for the DFA).
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "ltldiff/error.hpp"
+#include "ltldiff/ltlf/detail/bdd.hpp"
+#include "ltldiff/ltlf/formula.hpp"
+
+namespace ltldiff::ltlf::detail {
+
+// The recursive steps below recurse over the formula; deeper formulas are refused.
+inline constexpr std::uint32_t automaton_max_depth = 1000;
+
+template <class Atom>
+class progression {
+ public:
+  // `vars[i]` is the BDD variable of the store's atom i (or -1 if absent from the alphabet).
+  progression(basic_formula_store<Atom>& store, std::vector<int> vars)
+      : s_(store), vars_(std::move(vars)), tt_(store.constant(true)), ff_(store.constant(false)) {}
+
+  // Negation normal form: ! only on atoms, no ->, <->.
+  formula nnf(formula f, bool neg = false) {
+    if (f.depth() > automaton_max_depth)
+      throw error("ltlf: formula depth " + std::to_string(f.depth()) +
+                  " exceeds the automaton construction's limit of " +
+                  std::to_string(automaton_max_depth));
+    const std::uint64_t key = std::uint64_t{f.id()} << 1 | neg;
+    if (auto it = nnf_memo_.find(key); it != nnf_memo_.end()) return it->second;
+    formula r;
+    const auto n = [&](int i, bool ng) { return nnf(f[i], ng); };
+    switch (f.kind()) {
+      case op::true_: r = neg ? ff_ : tt_; break;
+      case op::false_: r = neg ? tt_ : ff_; break;
+      case op::atom: r = neg ? s_.make(op::not_, f) : f; break;
+      case op::not_: r = n(0, !neg); break;
+      case op::and_: r = neg ? disj({n(0, true), n(1, true)}) : conj({n(0, false), n(1, false)}); break;
+      case op::or_: r = neg ? conj({n(0, true), n(1, true)}) : disj({n(0, false), n(1, false)}); break;
+      case op::implies: r = neg ? conj({n(0, false), n(1, true)}) : disj({n(0, true), n(1, false)}); break;
+      case op::equiv:
+        r = neg ? disj({conj({n(0, false), n(1, true)}), conj({n(0, true), n(1, false)})})
+                : disj({conj({n(0, false), n(1, false)}), conj({n(0, true), n(1, true)})});
+        break;
+      case op::next: r = s_.make(neg ? op::weak_next : op::next, n(0, neg)); break;
+      case op::weak_next: r = s_.make(neg ? op::next : op::weak_next, n(0, neg)); break;
+      case op::eventually: r = s_.make(neg ? op::always : op::eventually, n(0, neg)); break;
+      case op::always: r = s_.make(neg ? op::eventually : op::always, n(0, neg)); break;
+      case op::until: r = s_.make(neg ? op::release : op::until, n(0, neg), n(1, neg)); break;
+      case op::release: r = s_.make(neg ? op::until : op::release, n(0, neg), n(1, neg)); break;
+      case op::weak_until:  // !(a W b) = !b U (!a & !b)
+        r = neg ? s_.make(op::until, n(1, true), conj({n(0, true), n(1, true)}))
+                : s_.make(op::weak_until, n(0, false), n(1, false));
+        break;
+    }
+    nnf_memo_.emplace(key, r);
+    return r;
+  }
+
+  // ACI-normalised conjunction / disjunction: flattened, constants absorbed, operands sorted
+  // by id without repeats, p with !p collapsed. Keeps the set of progressed formulas finite.
+  formula conj(std::vector<formula> xs) { return junction(op::and_, std::move(xs)); }
+  formula disj(std::vector<formula> xs) { return junction(op::or_, std::move(xs)); }
+
+  // A canonical form for a Boolean combination of temporal obligations: the disjunction of
+  // its DNF cubes (each a set of non-Boolean leaves), contradictory cubes dropped and cubes
+  // absorbed by their subsets. Progressed states are kept in this form, which bounds them by
+  // the antichains of subsets of the formula's closure — ACI alone lets x | (y & (x | ...))
+  // grow without end.
+  formula canonical(formula f) {
+    if (auto it = canonical_memo_.find(f.id()); it != canonical_memo_.end()) return it->second;
+    std::vector<std::vector<formula>> cubes = dnf(f);
+    const auto by_id = [](formula a, formula b) { return a.id() < b.id(); };
+    for (auto& c : cubes) {
+      std::sort(c.begin(), c.end(), by_id);
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+    }
+    std::sort(cubes.begin(), cubes.end(), [&](const auto& x, const auto& y) {
+      return x.size() != y.size() ? x.size() < y.size()
+                                  : std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), by_id);
+    });
+    std::vector<std::vector<formula>> kept;
+    for (const auto& c : cubes) {
+      const bool contradictory = std::any_of(c.begin(), c.end(), [&](formula x) {
+        return x.is(op::not_) && std::binary_search(c.begin(), c.end(), x[0], by_id);
+      });
+      if (contradictory) continue;
+      const bool absorbed = std::any_of(kept.begin(), kept.end(), [&](const auto& k) {
+        return std::includes(c.begin(), c.end(), k.begin(), k.end(), by_id);
+      });
+      if (!absorbed) kept.push_back(c);
+    }
+    std::vector<formula> terms;
+    for (const auto& c : kept) terms.push_back(conj(c));
+    const formula r = disj(terms);
+    canonical_memo_.emplace(f.id(), r);
+    return r;
+  }
+
+  // One step on a concrete letter (bit vars_[atom] of `letter`): what the rest of the trace
+  // must satisfy, and whether the trace may end here. f in NNF.
+  formula prog(formula f, std::uint64_t letter) {
+    switch (f.kind()) {
+      case op::true_: case op::false_: return f;
+      case op::atom: return holds_atom(f, letter) ? tt_ : ff_;
+      case op::not_: return holds_atom(f[0], letter) ? ff_ : tt_;
+      case op::and_: return conj({prog(f[0], letter), prog(f[1], letter)});
+      case op::or_: return disj({prog(f[0], letter), prog(f[1], letter)});
+      case op::next: case op::weak_next: return f[0];
+      case op::eventually: return disj({prog(f[0], letter), f});
+      case op::always: return conj({prog(f[0], letter), f});
+      case op::until: case op::weak_until:
+        return disj({prog(f[1], letter), conj({prog(f[0], letter), f})});
+      case op::release: return conj({prog(f[1], letter), disj({prog(f[0], letter), f})});
+      default: throw error("ltlf: progression needs negation normal form");
+    }
+  }
+  bool last(formula f, std::uint64_t letter) {
+    switch (f.kind()) {
+      case op::true_: return true;
+      case op::false_: return false;
+      case op::atom: return holds_atom(f, letter);
+      case op::not_: return !holds_atom(f[0], letter);
+      case op::and_: return last(f[0], letter) && last(f[1], letter);
+      case op::or_: return last(f[0], letter) || last(f[1], letter);
+      case op::next: return false;
+      case op::weak_next: return true;
+      case op::eventually: case op::always: return last(f[0], letter);
+      case op::until: case op::release: return last(f[1], letter);
+      case op::weak_until: return last(f[1], letter) || last(f[0], letter);
+      default: throw error("ltlf: progression needs negation normal form");
+    }
+  }
+
+  // All letters at once: a partition of the alphabet into guards, each with the formula the
+  // rest must satisfy and whether the trace may end here.
+  struct branch {
+    bdd_manager::id guard;
+    formula next;
+    bool last;
+  };
+  const std::vector<branch>& branches(formula f, bdd_manager& bdd) {
+    if (auto it = branch_memo_.find(f.id()); it != branch_memo_.end()) return it->second;
+    std::vector<branch> r;
+    const auto self = [&](bool end) { return std::vector<branch>{{bdd_manager::one, f, end}}; };
+    switch (f.kind()) {
+      case op::true_: r = {{bdd_manager::one, tt_, true}}; break;
+      case op::false_: r = {{bdd_manager::one, ff_, false}}; break;
+      case op::atom: {
+        const std::uint32_t v = var_of(f);
+        r = {{bdd.var(v), tt_, true}, {bdd.nvar(v), ff_, false}};
+        break;
+      }
+      case op::not_: {
+        const std::uint32_t v = var_of(f[0]);
+        r = {{bdd.nvar(v), tt_, true}, {bdd.var(v), ff_, false}};
+        break;
+      }
+      case op::and_: r = combine(branches(f[0], bdd), branches(f[1], bdd), true, bdd); break;
+      case op::or_: r = combine(branches(f[0], bdd), branches(f[1], bdd), false, bdd); break;
+      case op::next: r = {{bdd_manager::one, f[0], false}}; break;
+      case op::weak_next: r = {{bdd_manager::one, f[0], true}}; break;
+      case op::eventually: r = combine(branches(f[0], bdd), self(false), false, bdd); break;
+      case op::always: r = combine(branches(f[0], bdd), self(true), true, bdd); break;
+      case op::until:
+      case op::weak_until: {
+        const auto rest = combine(branches(f[0], bdd), self(f.is(op::weak_until)), true, bdd);
+        r = combine(branches(f[1], bdd), rest, false, bdd);
+        break;
+      }
+      case op::release: {
+        const auto rest = combine(branches(f[0], bdd), self(true), false, bdd);
+        r = combine(branches(f[1], bdd), rest, true, bdd);
+        break;
+      }
+      default: throw error("ltlf: progression needs negation normal form");
+    }
+    return branch_memo_.emplace(f.id(), std::move(r)).first->second;
+  }
+
+  [[nodiscard]] formula tt() const noexcept { return tt_; }
+  [[nodiscard]] formula ff() const noexcept { return ff_; }
+
+ private:
+  [[nodiscard]] std::uint32_t var_of(formula atom) const {
+    const int v = vars_.at(atom.atom_index());
+    if (v < 0) throw error("ltlf: atom '" + s_.atom_name(atom) + "' is not in the alphabet");
+    return static_cast<std::uint32_t>(v);
+  }
+  [[nodiscard]] bool holds_atom(formula atom, std::uint64_t letter) const {
+    return (letter >> var_of(atom)) & 1u;
+  }
+
+  std::vector<branch> combine(const std::vector<branch>& x, const std::vector<branch>& y, bool is_and,
+                              bdd_manager& bdd) {
+    std::vector<branch> out;
+    for (const branch& a : x)
+      for (const branch& b : y) {
+        const bdd_manager::id g = bdd.conj(a.guard, b.guard);
+        if (g == bdd_manager::zero) continue;
+        const formula n = is_and ? conj({a.next, b.next}) : disj({a.next, b.next});
+        const bool l = is_and ? a.last && b.last : a.last || b.last;
+        auto same = std::find_if(out.begin(), out.end(),
+                                 [&](const branch& o) { return o.next == n && o.last == l; });
+        if (same != out.end()) same->guard = bdd.disj(same->guard, g);
+        else out.push_back({g, n, l});
+      }
+    return out;
+  }
+
+  // Cubes of the disjunctive normal form; leaves are everything but &, |, true, false.
+  std::vector<std::vector<formula>> dnf(formula f) {
+    if (f == tt_) return {{}};
+    if (f == ff_) return {};
+    if (f.is(op::or_)) {
+      auto a = dnf(f[0]), b = dnf(f[1]);
+      a.insert(a.end(), b.begin(), b.end());
+      return a;
+    }
+    if (f.is(op::and_)) {
+      const auto a = dnf(f[0]), b = dnf(f[1]);
+      std::vector<std::vector<formula>> out;
+      for (const auto& x : a)
+        for (const auto& y : b) {
+          out.push_back(x);
+          out.back().insert(out.back().end(), y.begin(), y.end());
+        }
+      return out;
+    }
+    return {{f}};
+  }
+
+  formula junction(op kind, std::vector<formula> xs) {
+    const formula unit = kind == op::and_ ? tt_ : ff_, zero = kind == op::and_ ? ff_ : tt_;
+    std::vector<formula> flat;
+    while (!xs.empty()) {
+      const formula x = xs.back();
+      xs.pop_back();
+      if (x.is(kind)) {
+        xs.push_back(x[0]);
+        xs.push_back(x[1]);
+      } else if (x == zero) {
+        return zero;
+      } else if (x != unit) {
+        flat.push_back(x);
+      }
+    }
+    std::sort(flat.begin(), flat.end(), [](formula a, formula b) { return a.id() < b.id(); });
+    flat.erase(std::unique(flat.begin(), flat.end()), flat.end());
+    for (formula x : flat)
+      if (x.is(op::not_) && std::binary_search(flat.begin(), flat.end(), x[0],
+                                                [](formula a, formula b) { return a.id() < b.id(); }))
+        return zero;
+    if (flat.empty()) return unit;
+    formula r = flat[0];
+    for (std::size_t i = 1; i < flat.size(); ++i) r = s_.make(kind, r, flat[i]);
+    return r;
+  }
+
+  basic_formula_store<Atom>& s_;
+  std::vector<int> vars_;
+  formula tt_, ff_;
+  std::unordered_map<std::uint64_t, formula> nnf_memo_;
+  std::unordered_map<std::uint32_t, std::vector<branch>> branch_memo_;
+  std::unordered_map<std::uint32_t, formula> canonical_memo_;
+};
+
+}  // namespace ltldiff::ltlf::detail

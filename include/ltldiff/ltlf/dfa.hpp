@@ -1,0 +1,370 @@
+// ltldiff/ltlf/dfa.hpp — LTLf → minimal DFA with propositional guards, and what it decides:
+// acceptance, emptiness, validity, shortest witnesses, equivalence. Method: docs/dfa.md.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "ltldiff/error.hpp"
+#include "ltldiff/ltlf/detail/bdd.hpp"
+#include "ltldiff/ltlf/detail/progression.hpp"
+#include "ltldiff/ltlf/formula.hpp"
+#include "ltldiff/ltlf/program.hpp"
+#include "ltldiff/ltlf/trace.hpp"
+
+namespace ltldiff::ltlf {
+
+// A complete DFA over letters = sets of true atoms (bit i of a letter is atoms()[i]).
+// Invariants: state 0 is initial and not accepting (an empty trace has no verdict); the
+// guards leaving a state partition the alphabet; the automaton is minimal and every state
+// reachable. It accepts exactly the non-empty finite traces that satisfy its formula.
+class dfa {
+ public:
+  using guard = detail::bdd_manager::id;
+  struct edge {
+    guard on;
+    std::size_t target;
+  };
+
+  [[nodiscard]] std::size_t size() const noexcept { return accepting_.size(); }
+  [[nodiscard]] bool accepting(std::size_t s) const noexcept { return accepting_[s]; }
+  [[nodiscard]] const std::vector<edge>& edges(std::size_t s) const noexcept { return edges_[s]; }
+  [[nodiscard]] const std::vector<std::string>& atoms() const noexcept { return atoms_; }
+  [[nodiscard]] std::size_t edge_count() const noexcept {
+    std::size_t n = 0;
+    for (const auto& e : edges_) n += e.size();
+    return n;
+  }
+  [[nodiscard]] const detail::bdd_manager& guards() const noexcept { return *bdd_; }
+  [[nodiscard]] std::string guard_string(guard g) const { return bdd_->to_string(g, atoms_); }
+
+  [[nodiscard]] std::size_t next(std::size_t s, std::uint64_t letter) const noexcept {
+    for (const edge& e : edges_[s])
+      if (bdd_->eval(e.on, letter)) return e.target;
+    return s;  // unreachable: the guards partition the alphabet
+  }
+
+  // The letter of step t of a trace (columns matched by name; a missing atom is an error).
+  [[nodiscard]] std::vector<std::uint64_t> letters(const trace& tr) const {
+    std::vector<std::uint64_t> out(tr.length(), 0);
+    for (std::size_t i = 0; i < atoms_.size(); ++i) {
+      const auto col = tr.find(atoms_[i]);
+      if (!col) throw detail::missing_proposition(atoms_[i], tr.propositions());
+      for (std::size_t t = 0; t < tr.length(); ++t)
+        if (tr.get(*col, t)) out[t] |= std::uint64_t{1} << i;
+    }
+    return out;
+  }
+
+  [[nodiscard]] bool accepts(const trace& tr) const {
+    std::size_t s = 0;
+    for (std::uint64_t l : letters(tr)) s = next(s, l);
+    return accepting_[s];
+  }
+
+  // Shortest non-empty trace ending in an accepting (or, with `want` false, rejecting) state.
+  [[nodiscard]] std::optional<trace> shortest(bool want = true) const {
+    std::vector<std::size_t> parent(size(), SIZE_MAX);
+    std::vector<std::uint64_t> via(size(), 0);
+    std::deque<std::size_t> queue{0};
+    std::vector<bool> seen(size(), false);
+    seen[0] = true;
+    // The initial state is reached by the empty trace only; look one step further from it.
+    std::optional<std::size_t> found;
+    std::size_t found_parent = 0;
+    std::uint64_t found_letter = 0;
+    while (!queue.empty() && !found) {
+      const std::size_t s = queue.front();
+      queue.pop_front();
+      for (const edge& e : edges_[s]) {
+        if (accepting_[e.target] == want) {
+          found = e.target, found_parent = s, found_letter = bdd_->any_sat(e.on);
+          break;
+        }
+        if (!seen[e.target]) {
+          seen[e.target] = true;
+          parent[e.target] = s, via[e.target] = bdd_->any_sat(e.on);
+          queue.push_back(e.target);
+        }
+      }
+    }
+    if (!found) return std::nullopt;
+    std::vector<std::uint64_t> word{found_letter};
+    for (std::size_t s = found_parent; s != 0; s = parent[s]) word.push_back(via[s]);
+    std::reverse(word.begin(), word.end());
+    return make_trace(word);
+  }
+
+  [[nodiscard]] bool empty() const { return !shortest(true); }
+  [[nodiscard]] bool universal() const { return !shortest(false); }
+
+  // Graphviz: accepting states double circles, edges labelled with their guards.
+  [[nodiscard]] std::string to_dot() const {
+    std::string s = "digraph dfa {\n  rankdir=LR;\n  init [shape=point];\n  init -> s0;\n";
+    for (std::size_t i = 0; i < size(); ++i)
+      s += "  s" + std::to_string(i) + " [shape=" + (accepting_[i] ? "doublecircle" : "circle") +
+           ", label=\"" + std::to_string(i) + "\"];\n";
+    for (std::size_t i = 0; i < size(); ++i)
+      for (const edge& e : edges_[i]) {
+        std::string label = guard_string(e.on);
+        std::string escaped;
+        for (char c : label) escaped += c == '"' ? std::string("\\\"") : std::string(1, c);
+        s += "  s" + std::to_string(i) + " -> s" + std::to_string(e.target) + " [label=\"" +
+             escaped + "\"];\n";
+      }
+    return s + "}\n";
+  }
+
+  // One line per state: "0 (initial): p1 -> 1; !p1 -> 2", accepting states marked.
+  [[nodiscard]] std::string summary() const {
+    std::size_t acc = 0;
+    for (bool a : accepting_) acc += a;
+    std::string s = std::to_string(size()) + " states (" + std::to_string(acc) + " accepting), " +
+                    std::to_string(edge_count()) + " edges over " + std::to_string(atoms_.size()) +
+                    " propositions\n";
+    for (std::size_t i = 0; i < size(); ++i) {
+      s += std::to_string(i) + (i == 0 ? " (initial)" : "") + (accepting_[i] ? " (accepting)" : "") + ":";
+      for (std::size_t k = 0; k < edges_[i].size(); ++k)
+        s += (k ? "; " : " ") + guard_string(edges_[i][k].on) + " -> " + std::to_string(edges_[i][k].target);
+      s += '\n';
+    }
+    return s;
+  }
+
+  [[nodiscard]] trace make_trace(const std::vector<std::uint64_t>& word) const {
+    trace tr(atoms_, word.size());
+    for (std::size_t t = 0; t < word.size(); ++t)
+      for (std::size_t i = 0; i < atoms_.size(); ++i)
+        if ((word[t] >> i) & 1u) tr.set(i, t);
+    return tr;
+  }
+
+  // Built by to_dfa.
+  dfa(std::vector<std::string> atoms, std::shared_ptr<detail::bdd_manager> bdd,
+      std::vector<bool> accepting, std::vector<std::vector<edge>> edges)
+      : atoms_(std::move(atoms)), bdd_(std::move(bdd)), accepting_(std::move(accepting)),
+        edges_(std::move(edges)) {}
+  [[nodiscard]] const std::shared_ptr<detail::bdd_manager>& bdd() const noexcept { return bdd_; }
+
+ private:
+  std::vector<std::string> atoms_;
+  std::shared_ptr<detail::bdd_manager> bdd_;
+  std::vector<bool> accepting_;
+  std::vector<std::vector<edge>> edges_;
+};
+
+namespace detail {
+
+// Hopcroft's algorithm on the explicit alphabet of guard minterms, then guards rebuilt.
+inline dfa minimise(std::vector<std::string> atoms, std::shared_ptr<bdd_manager> bdd,
+                    const std::vector<bool>& accepting, const std::vector<std::vector<dfa::edge>>& edges) {
+  const std::size_t n = accepting.size();
+  // The coarsest partition of the alphabet that refines every guard.
+  std::vector<bdd_manager::id> minterms{bdd_manager::one};
+  {
+    std::vector<bdd_manager::id> distinct;
+    for (const auto& es : edges)
+      for (const auto& e : es) distinct.push_back(e.on);
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    for (bdd_manager::id g : distinct) {
+      std::vector<bdd_manager::id> refined;
+      for (bdd_manager::id c : minterms) {
+        const bdd_manager::id in = bdd->conj(c, g), out = bdd->conj(c, bdd->negate(g));
+        if (in != bdd_manager::zero) refined.push_back(in);
+        if (out != bdd_manager::zero) refined.push_back(out);
+      }
+      minterms = std::move(refined);
+    }
+  }
+  const std::size_t k = minterms.size();
+  std::vector<std::size_t> delta(n * k);
+  for (std::size_t s = 0; s < n; ++s)
+    for (std::size_t m = 0; m < k; ++m)
+      for (const auto& e : edges[s])
+        if (bdd->conj(e.on, minterms[m]) != bdd_manager::zero) {
+          delta[s * k + m] = e.target;
+          break;
+        }
+  // inverse[m][t]: the states that go to t on minterm m.
+  std::vector<std::vector<std::vector<std::size_t>>> inverse(k, std::vector<std::vector<std::size_t>>(n));
+  for (std::size_t s = 0; s < n; ++s)
+    for (std::size_t m = 0; m < k; ++m) inverse[m][delta[s * k + m]].push_back(s);
+
+  std::vector<std::vector<std::size_t>> blocks;
+  std::vector<std::size_t> block_of(n);
+  for (bool want : {false, true}) {
+    std::vector<std::size_t> b;
+    for (std::size_t s = 0; s < n; ++s)
+      if (accepting[s] == want) b.push_back(s);
+    if (b.empty()) continue;
+    for (std::size_t s : b) block_of[s] = blocks.size();
+    blocks.push_back(std::move(b));
+  }
+  std::vector<std::vector<char>> waiting(blocks.size(), std::vector<char>(k, 1));
+  std::deque<std::pair<std::size_t, std::size_t>> work;
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    for (std::size_t m = 0; m < k; ++m) work.emplace_back(b, m);
+  std::vector<char> marked(n, 0);
+  std::vector<std::size_t> touched_count;
+  while (!work.empty()) {
+    const auto [a, m] = work.front();
+    work.pop_front();
+    waiting[a][m] = 0;
+    std::vector<std::size_t> x;
+    for (std::size_t t : blocks[a])
+      for (std::size_t s : inverse[m][t]) x.push_back(s);
+    touched_count.assign(blocks.size(), 0);
+    std::vector<std::size_t> touched;
+    for (std::size_t s : x) {
+      if (marked[s]) continue;
+      marked[s] = 1;
+      if (touched_count[block_of[s]]++ == 0) touched.push_back(block_of[s]);
+    }
+    for (std::size_t y : touched) {
+      if (touched_count[y] == blocks[y].size()) continue;
+      std::vector<std::size_t> in, out;
+      for (std::size_t s : blocks[y]) (marked[s] ? in : out).push_back(s);
+      const std::size_t z = blocks.size();
+      blocks[y] = std::move(out);
+      for (std::size_t s : in) block_of[s] = z;
+      blocks.push_back(std::move(in));
+      waiting.emplace_back(k, 0);
+      for (std::size_t mm = 0; mm < k; ++mm) {
+        if (waiting[y][mm] || blocks[z].size() <= blocks[y].size()) {
+          waiting[z][mm] = 1;
+          work.emplace_back(z, mm);
+        } else {
+          waiting[y][mm] = 1;
+          work.emplace_back(y, mm);
+        }
+      }
+    }
+    for (std::size_t s : x) marked[s] = 0;
+  }
+  // Renumber blocks breadth-first from the initial state's block.
+  std::vector<std::size_t> number(blocks.size(), SIZE_MAX);
+  std::vector<std::size_t> order{block_of[0]};
+  number[block_of[0]] = 0;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::size_t rep = blocks[order[i]][0];
+    for (std::size_t m = 0; m < k; ++m) {
+      const std::size_t b = block_of[delta[rep * k + m]];
+      if (number[b] == SIZE_MAX) number[b] = order.size(), order.push_back(b);
+    }
+  }
+  std::vector<bool> acc(order.size());
+  std::vector<std::vector<dfa::edge>> out(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::size_t rep = blocks[order[i]][0];
+    acc[i] = accepting[rep];
+    std::map<std::size_t, bdd_manager::id> by_target;
+    for (std::size_t m = 0; m < k; ++m) {
+      const std::size_t t = number[block_of[delta[rep * k + m]]];
+      auto [it, fresh] = by_target.try_emplace(t, minterms[m]);
+      if (!fresh) it->second = bdd->disj(it->second, minterms[m]);
+    }
+    for (const auto& [t, g] : by_target) out[i].push_back({g, t});
+  }
+  return dfa(std::move(atoms), std::move(bdd), std::move(acc), std::move(out));
+}
+
+}  // namespace detail
+
+// The minimal DFA of f. `atoms` is the alphabet (default: f's atoms, sorted); it must contain
+// every atom of f, at most 64. Pass the same `bdd` to automata you want to combine
+// (equivalence). Throws ltldiff::error for a formula deeper than 1000 or too many atoms.
+template <class Atom>
+[[nodiscard]] dfa to_dfa(basic_formula_store<Atom>& store, formula f, std::vector<std::string> atoms = {},
+                         std::shared_ptr<detail::bdd_manager> bdd = nullptr) {
+  if (f.depth() > detail::automaton_max_depth)
+    throw error("ltlf: formula depth " + std::to_string(f.depth()) +
+                " exceeds the automaton construction's limit of " +
+                std::to_string(detail::automaton_max_depth));
+  const std::vector<std::string> used = program(store, f).atoms();
+  if (atoms.empty()) {
+    atoms = used;
+    std::sort(atoms.begin(), atoms.end());
+  }
+  if (atoms.size() > 64) throw error("ltlf: a DFA alphabet has at most 64 propositions");
+  if (!bdd) bdd = std::make_shared<detail::bdd_manager>();
+  std::vector<int> vars(store.atoms().size(), -1);
+  for (std::size_t i = 0; i < atoms.size(); ++i)
+    if (auto a = store.find_atom(atom_traits<Atom>::from_string(atoms[i]))) vars[*a] = static_cast<int>(i);
+  for (const std::string& u : used)
+    if (std::find(atoms.begin(), atoms.end(), u) == atoms.end())
+      throw detail::missing_proposition(u, atoms, "the alphabet's");
+  detail::progression<Atom> prog(store, vars);
+  // States: (what the rest must satisfy, may the trace end here).
+  std::map<std::pair<std::uint32_t, bool>, std::size_t> index;
+  std::vector<std::pair<formula, bool>> states{{prog.canonical(prog.nnf(f)), false}};
+  index.emplace(std::make_pair(states[0].first.id(), false), 0);
+  std::vector<std::vector<dfa::edge>> edges;
+  for (std::size_t s = 0; s < states.size(); ++s) {
+    const formula psi = states[s].first;
+    std::vector<dfa::edge> out;
+    for (const auto& br : prog.branches(psi, *bdd)) {
+      const formula next = prog.canonical(br.next);
+      auto [it, fresh] = index.try_emplace(std::make_pair(next.id(), br.last), states.size());
+      if (fresh) states.emplace_back(next, br.last);
+      out.push_back({br.guard, it->second});
+    }
+    edges.push_back(std::move(out));
+  }
+  std::vector<bool> accepting;
+  for (const auto& st : states) accepting.push_back(st.second);
+  return detail::minimise(std::move(atoms), std::move(bdd), accepting, edges);
+}
+
+struct equivalence {
+  bool equivalent = true;
+  std::optional<trace> witness;  // when different: a shortest trace exactly one accepts
+  bool first_accepts = false;    // ... and whether it is the first formula
+};
+
+// Decides f ≡ g on non-empty finite traces by a breadth-first search of the product of
+// their minimal DFAs (over the union of their atoms).
+template <class Atom>
+[[nodiscard]] equivalence check_equivalence(basic_formula_store<Atom>& store, formula f, formula g) {
+  std::vector<std::string> atoms = program(store, f).atoms();
+  const std::vector<std::string> more = program(store, g).atoms();
+  atoms.insert(atoms.end(), more.begin(), more.end());
+  std::sort(atoms.begin(), atoms.end());
+  atoms.erase(std::unique(atoms.begin(), atoms.end()), atoms.end());
+  auto bdd = std::make_shared<detail::bdd_manager>();
+  const dfa a = to_dfa(store, f, atoms, bdd), b = to_dfa(store, g, atoms, bdd);
+  std::map<std::pair<std::size_t, std::size_t>, std::pair<std::pair<std::size_t, std::size_t>, std::uint64_t>> parent;
+  std::deque<std::pair<std::size_t, std::size_t>> queue{{0, 0}};
+  parent[{0, 0}] = {{SIZE_MAX, SIZE_MAX}, 0};
+  while (!queue.empty()) {
+    const auto here = queue.front();
+    queue.pop_front();
+    for (const auto& ea : a.edges(here.first))
+      for (const auto& eb : b.edges(here.second)) {
+        const auto both = bdd->conj(ea.on, eb.on);
+        if (both == detail::bdd_manager::zero) continue;
+        const std::pair<std::size_t, std::size_t> there{ea.target, eb.target};
+        if (parent.count(there)) continue;
+        parent[there] = {here, bdd->any_sat(both)};
+        if (a.accepting(there.first) != b.accepting(there.second)) {
+          std::vector<std::uint64_t> word;
+          for (auto p = there; p.first != SIZE_MAX; p = parent[p].first)
+            if (p != std::make_pair(std::size_t{0}, std::size_t{0})) word.push_back(parent[p].second);
+          std::reverse(word.begin(), word.end());
+          return {false, a.make_trace(word), a.accepting(there.first)};
+        }
+        queue.push_back(there);
+      }
+  }
+  return {};
+}
+
+}  // namespace ltldiff::ltlf
