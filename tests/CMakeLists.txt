@@ -20,7 +20,7 @@ ltldiff_add_tests(ltlf_tests
   ltlf/paper_formulas.cpp ltlf/rewrite.cpp ltlf/embedding.cpp ltlf/robustness.cpp
   ltlf/dfa.cpp ltlf/monitor.cpp)
 
-ltldiff_add_tests(spec_tests spec/spec.cpp spec/extract.cpp spec/generate.cpp spec/replay_model.cpp)
+ltldiff_add_tests(spec_tests spec/spec.cpp ltlf/lint.cpp spec/extract.cpp spec/generate.cpp spec/replay_model.cpp)
 if(LTLDIFF_HAVE_HTTP)
   ltldiff_add_tests(spec_http_tests spec/chat_model.cpp)
   target_link_libraries(spec_http_tests PRIVATE ltldiff::http)

@@ -104,10 +104,22 @@ expect robustness-bad-csv 2 '' "$tmp/badsig.csv:2:3: expected a number for 'b', 
 expect robustness-bad-smooth 2 '' "--smooth must be a number, not 'warm'" -- \
   "$bin" robustness 'F a' "$tmp/sig.csv" --smooth warm
 
+expect dfa 0 $'2 states (1 accepting), 3 edges over 1 propositions\n0 (initial): !a -> 0; a -> 1\n1 (accepting): true -> 1' '' -- "$bin" dfa 'F a'
+expect dfa-dot 0 '' '' -- bash -c "\"$bin\" dfa 'a U b' --dot | grep -q 'doublecircle'"
+expect equiv-same 0 equivalent '' -- "$bin" equiv 'a W b' 'a U b | G a'
+expect equiv-different 1 $'different\n{}  (satisfies the second formula only)' '' -- "$bin" equiv 'X a' 'WX a'
+expect monitor 0 $'0 presumably-violated\n1 presumably-violated\n2 satisfied\n3 satisfied' '' -- "$bin" monitor 'F a' --trace ';;a;'
+# Each prefix as a finished trace: {} misses the grasp, and the grasp may not be the last step.
+expect monitor-csv 0 $'0 presumably-violated\n1 presumably-violated\n2 presumably-violated\n3 presumably-satisfied' '' -- "$bin" monitor "$pick" "$tmp/good.csv"
+expect lint-ok 0 '' '' -- bash -c "\"$bin\" lint 'a | F a' --props a,b | grep -q 'vacuous: occurrence 2 (a) can be replaced by false'"
+expect lint-unused 0 '' '' -- bash -c "\"$bin\" lint 'F a' --props a,b | grep -q 'unused proposition: b'"
+expect lint-unsat 1 '' '' -- bash -c "\"$bin\" lint $data/specs/take_photo.json >$tmp/lint.out; rc=\$?; grep -q 'reading X as WX makes it satisfiable' $tmp/lint.out && exit \$rc"
+expect lint-valid 1 'valid: every finite trace satisfies it (it constrains nothing)' '' -- "$bin" lint 'F a | G !a'
+
 tasks=$data/tasks
 replay=$data/replays/take_photo.jsonl
 expect generate-replay 0 '' '' -- bash -c "\"$bin\" generate --task-file $tasks/take_photo.txt --replay $replay 2>$tmp/gen.err | grep -q '\"task\": \"Take Photo\"'"
-expect generate-progress 0 '' '' -- bash -c "grep -q '^candidate 3/10: rejected  candidate 3:9:3: malformed JSON' $tmp/gen.err && grep -q '^chose candidate 1: chosen by the model on re-examination (its option 1 of 4)' $tmp/gen.err"
+expect generate-progress 0 '' '' -- bash -c "grep -q '^candidate 3/10: rejected  candidate 3:9:3: malformed JSON' $tmp/gen.err && grep -q '^candidate 1/10: rejected  unsatisfiable: no finite trace satisfies it' $tmp/gen.err && grep -q '^chose candidate 5: chosen by the model on re-examination (its option 1 of 2)' $tmp/gen.err"
 expect generate-out 0 '' 'wrote' -- "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$replay" --out "$tmp/spec.json"
 expect generate-out-valid 0 '' '' -- bash -c "grep -q '\"ltl_formula\"' $tmp/spec.json"
 expect generate-exhausted 0 '' 'no answer left for call 12 (it holds 11)' -- \
@@ -127,7 +139,7 @@ grep '^formula = ' "$data/paper_formulas.txt" | sed 's/^formula = //' | while IF
     { echo "FAIL paper formula round trip: $f"; exit 1; }
 done || failures=$((failures + 1))
 
-expect help 0 '' '' -- bash -c "\"$bin\" --help | grep -q 'check     check a formula'"
+expect help 0 '' '' -- bash -c "\"$bin\" --help | grep -q 'check       check a formula'"
 expect check-help 0 '' '' -- bash -c "\"$bin\" check --help | grep -q 'Exit status: 0 satisfied, 1 violated, 2 error.'"
 expect unknown-command 2 '' "ltldiff: unknown command 'frob'" -- "$bin" frob
 expect version 0 'ltldiff 0.1.0' '' -- "$bin" --version

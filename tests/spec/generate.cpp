@@ -77,12 +77,11 @@ TEST_CASE("every candidate is validated and reported", "[spec][generate]") {
   CHECK(c[7].reason == "the same specification as candidate 6");
   CHECK(c[9].reason == "the model call failed: connection refused");
   CHECK(c[0].formula == "G(item_grasped -> F item_lifted)");
-  // Bounded equivalence: 1, 2, 5 and 9 say the same; 6 and 8 something else.
+  // Equivalence (minimal DFAs): 1, 2, 5 and 9 say the same; 6 and 8 something else.
   CHECK(c[0].group == c[1].group);
   CHECK(c[0].group == c[8].group);
   CHECK(c[5].group == c[7].group);
   CHECK(c[0].group != c[5].group);
-  CHECK(r.report.equivalence_length == 8);  // 2 propositions: all traces up to length 8
 }
 
 TEST_CASE("the model re-examines the distinct candidates and picks one", "[spec][generate]") {
@@ -128,6 +127,22 @@ TEST_CASE("ties between groups go to the shortest formula", "[spec][generate]") 
   CHECK(r.report.selection ==
         "re-examination off; the largest group of equivalent candidates (1 of 2 valid), "
         "shortest formula");
+}
+
+TEST_CASE("unsatisfiable and valid candidates are rejected with the reason", "[spec][generate]") {
+  scripted_model m;
+  m.answers = {spec_json("G p1 & F !p1"), spec_json("G(p1 -> X p1) & F p1"), spec_json("F p1 | G !p1 | F p2"),
+               spec_json("F p1 & F p2")};
+  generate_options o;
+  o.k = 4;
+  const generation_result r = generate_spec("Task: Lift", m, o);
+  const auto& c = r.report.candidates;
+  CHECK(c[0].reason == "unsatisfiable: no finite trace satisfies it (its minimal DFA accepts nothing)");
+  CHECK(c[1].reason == "unsatisfiable: no finite trace satisfies it (its minimal DFA accepts nothing); "
+                       "reading X as WX would make it satisfiable");
+  CHECK(c[2].reason == "valid: every finite trace satisfies it (it constrains nothing)");
+  REQUIRE(r.spec);
+  CHECK(r.report.chosen == 4);
 }
 
 TEST_CASE("a single distinct candidate needs no re-examination", "[spec][generate]") {

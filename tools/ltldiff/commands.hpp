@@ -19,6 +19,10 @@ int run_check(args&);
 int run_embed(args&);
 int run_generate(args&);
 int run_robustness(args&);
+int run_dfa(args&);
+int run_equiv(args&);
+int run_monitor(args&);
+int run_lint(args&);
 
 inline constexpr command commands[] = {
     {"parse", "print a formula in normal form",
@@ -67,6 +71,37 @@ inline constexpr command commands[] = {
      "  -f FILE         read the formula from FILE\n"
      "Exit status: 0 printed, 2 error.\n",
      run_robustness},
+    {"monitor", "four-valued verdicts of a formula on every prefix of a trace",
+     "usage: ltldiff monitor (FORMULA | -f FILE) (TRACE.csv | - | --trace STEPS)\n"
+     "\n"
+     "Prints '<step> <verdict>' for every step, from the formula's minimal DFA:\n"
+     "  satisfied             every continuation (and stopping now) satisfies the formula\n"
+     "  violated              no continuation satisfies it\n"
+     "  presumably-satisfied  the prefix as it stands satisfies it; a continuation could change it\n"
+     "  presumably-violated   the prefix as it stands violates it; a continuation could change it\n"
+     "Exit status: 0 printed, 2 error.\n",
+     run_monitor},
+    {"dfa", "the minimal DFA of a formula",
+     "usage: ltldiff dfa (FORMULA | -f FILE) [--dot]\n"
+     "\n"
+     "Prints the states and guarded transitions of the minimal DFA accepting exactly the\n"
+     "non-empty finite traces that satisfy the formula; --dot prints Graphviz instead.\n",
+     run_dfa},
+    {"equiv", "are two formulas equivalent on finite traces?",
+     "usage: ltldiff equiv FORMULA1 FORMULA2\n"
+     "\n"
+     "Prints 'equivalent', or 'different' and a shortest trace that tells them apart.\n"
+     "Exit status: 0 equivalent, 1 different, 2 error.\n",
+     run_equiv},
+    {"lint", "check a formula or specification: satisfiable, valid, vacuous, unused",
+     "usage: ltldiff lint (FORMULA | -f FILE | SPEC.json) [--props P1,P2,...]\n"
+     "\n"
+     "Reports, from the minimal DFA: unsatisfiable (with a minimal set of conflicting\n"
+     "conjuncts, and whether reading X as WX repairs it), valid, a shortest satisfying and\n"
+     "violating trace, declared propositions the formula never uses (--props, or a spec's),\n"
+     "and vacuous subformula occurrences.\n"
+     "Exit status: 0 usable, 1 unsatisfiable or valid, 2 error.\n",
+     run_lint},
     {"generate", "an LTLf specification from a task description, by a language model",
      "usage: ltldiff generate --task-file T.txt (--endpoint URL --model NAME | --replay FILE)\n"
      "                        [-k 10] [--out spec.json] [--record FILE]\n"

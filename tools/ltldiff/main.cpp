@@ -14,7 +14,7 @@ void print_help(std::ostream& out) {
          "LTLf specifications for robot learning and multi-agent diffusion policies.\n\n"
          "commands:\n";
   for (const auto& c : ltldiff::cli::commands)
-    out << "  " << c.name << std::string(10 - c.name.size(), ' ') << c.summary << '\n';
+    out << "  " << c.name << std::string(12 - c.name.size(), ' ') << c.summary << '\n';
   out << "\nExit status: 0 success (or satisfied), 1 violated, 2 error.\n";
 }
 

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "ltldiff/error.hpp"
-#include "ltldiff/ltlf/evaluate.hpp"
-#include "ltldiff/ltlf/trace.hpp"
+#include "ltldiff/ltlf/dfa.hpp"
+#include "ltldiff/ltlf/lint.hpp"
 #include "ltldiff/spec/extract.hpp"
 #include "ltldiff/spec/prompt.hpp"
 #include "ltldiff/spec/spec.hpp"
@@ -49,7 +49,6 @@ struct generation_report {
   std::vector<candidate> candidates;
   std::size_t chosen = 0;  // index of the chosen candidate, 0 if none
   std::string selection;   // how it was chosen
-  std::size_t equivalence_length = 0;  // traces up to this length decided equivalence
 };
 
 struct generation_result {
@@ -61,38 +60,10 @@ struct generate_options {
   std::size_t k = 10;                 // candidates to ask for (the paper: ten)
   spec_options validation;            // passed to task_spec::parse
   bool reexamine = true;              // ask the model to choose among distinct candidates
-  std::size_t equivalence_traces = std::size_t{1} << 18;  // budget of the bounded check
   std::function<void(const candidate&)> on_candidate;     // progress, after each candidate
 };
 
 namespace detail {
-
-// Verdicts on every trace over `atoms` of length 1..L, the largest L (≤ 8) whose trace count
-// stays within `budget`. Equal signatures = equivalent on all those traces.
-inline std::vector<bool> bounded_signature(task_spec& s, const std::vector<std::string>& atoms,
-                                           std::size_t L) {
-  const std::size_t P = atoms.size();
-  std::vector<std::size_t> lengths;
-  for (std::size_t T = 1; T <= L; ++T) lengths.insert(lengths.end(), std::size_t{1} << (P * T), T);
-  ltlf::trace_batch batch(atoms, lengths);
-  std::size_t lane = 0;
-  for (std::size_t T = 1; T <= L; ++T)
-    for (std::size_t code = 0; code < (std::size_t{1} << (P * T)); ++code, ++lane)
-      for (std::size_t bit = 0; bit < P * T; ++bit)
-        if ((code >> bit) & 1u) batch.set(lane, bit % P, bit / P);
-  return ltlf::evaluator(s.store(), s.formula()).holds(batch);
-}
-
-[[nodiscard]] inline std::size_t bounded_length(std::size_t P, std::size_t budget) {
-  std::size_t L = 0, total = 0;
-  while (L < 8 && P * (L + 1) < 63) {
-    const std::size_t more = std::size_t{1} << (P * (L + 1));
-    if (total + more > budget) break;
-    total += more;
-    ++L;
-  }
-  return L;
-}
 
 // The first whole number in a re-examination answer, if it names one of `count` candidates.
 [[nodiscard]] inline std::optional<std::size_t> chosen_number(std::string_view answer,
@@ -114,9 +85,10 @@ inline std::vector<bool> bounded_signature(task_spec& s, const std::vector<std::
 //  - a single distinct valid candidate is chosen outright;
 //  - otherwise the model re-examines the task and the distinct candidates and names one;
 //  - if that answer is unusable (or options.reexamine is off), the largest group of
-//    equivalent candidates wins (equivalence: the same verdict on every trace up to a small
-//    length, over the same propositions; duplicates count), ties going to the shortest
-//    formula, then to the earliest candidate.
+//    equivalent candidates wins (the same propositions and the same language, decided on
+//    their minimal DFAs; duplicates count), ties going to the shortest formula, then to the
+//    earliest candidate.
+// Candidates that are unsatisfiable or valid (lint) are rejected with the reason.
 // A model call that throws rejects that candidate. The report lists every candidate and why.
 template <language_model Model>
 [[nodiscard]] generation_result generate_spec(std::string_view description, Model&& model,
@@ -139,6 +111,14 @@ template <language_model Model>
       const extracted_json ex = extract_json_object(c.answer);
       if (!ex.ok()) throw spec_error(ex.reason, "", 0, 0);
       task_spec s = task_spec::parse(ex.json, "candidate " + std::to_string(i), options.validation);
+      // A formula nothing satisfies, or everything does, cannot guide anything.
+      const ltlf::lint_report lint = ltlf::lint(s.store(), s.formula(), {}, 0);
+      if (!lint.usable()) {
+        std::string why = lint.to_string();
+        why = why.substr(0, why.find('\n'));
+        if (lint.weak_next_repairs) why += "; reading X as WX would make it satisfiable";
+        throw error(why);
+      }
       c.written = s.ltl_formula();
       c.formula = s.formula_string();
       std::vector<std::string> key_props = s.propositions();
@@ -165,19 +145,22 @@ template <language_model Model>
     return result;
   }
 
-  // Equivalence groups over the kept specifications.
+  // Equivalence groups over the kept specifications: the same propositions and the same
+  // language (decided on minimal DFAs), compared in one shared store.
   std::vector<std::size_t> group_of(specs.size());
   {
-    std::map<std::pair<std::vector<std::string>, std::vector<bool>>, std::size_t> groups;
+    ltlf::formula_store shared;
+    std::vector<std::pair<std::vector<std::string>, ltlf::formula>> reps;  // per group
     for (std::size_t s = 0; s < specs.size(); ++s) {
       std::vector<std::string> atoms = specs[s].atoms();
       std::sort(atoms.begin(), atoms.end());
-      const std::size_t L = detail::bounded_length(atoms.size(), options.equivalence_traces);
-      report.equivalence_length = std::max(report.equivalence_length, L);
-      std::vector<bool> sig = L ? detail::bounded_signature(specs[s], atoms, L)
-                                : std::vector<bool>{};
-      if (!L) sig.push_back(s);  // too many propositions for the bounded check: itself only
-      group_of[s] = groups.emplace(std::make_pair(atoms, sig), groups.size() + 1).first->second;
+      const ltlf::formula f = ltlf::parse(shared, specs[s].formula_string());
+      std::size_t g = 0;
+      while (g < reps.size() && !(reps[g].first == atoms &&
+                                  ltlf::check_equivalence(shared, reps[g].second, f).equivalent))
+        ++g;
+      if (g == reps.size()) reps.emplace_back(atoms, f);
+      group_of[s] = g + 1;
     }
   }
   std::vector<std::size_t> first_kept(specs.size()), group_size(specs.size() + 1, 0);
