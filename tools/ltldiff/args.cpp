@@ -41,6 +41,16 @@ std::vector<std::string> args::positionals(std::size_t min, std::size_t max) {
   return items_;
 }
 
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  for (std::size_t begin = 0;;) {
+    const std::size_t comma = text.find(',', begin);
+    out.push_back(text.substr(begin, comma - begin));
+    if (comma == std::string::npos) return out;
+    begin = comma + 1;
+  }
+}
+
 std::string read_file(const std::string& path) {
   if (path == "-") {
     std::ostringstream ss;

@@ -37,6 +37,9 @@ class args {
   std::vector<std::string> items_;
 };
 
+// "a,b,c" → {"a", "b", "c"} (empty items kept, so errors can name them).
+std::vector<std::string> split_list(const std::string& text);
+
 // Reads a whole file, or standard input for "-"; errors name the file.
 std::string read_file(const std::string& path);
 

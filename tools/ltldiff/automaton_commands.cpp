@@ -76,14 +76,7 @@ int run_lint(args& a) {
     std::cout << s.task() << ": " << s.ltl_formula() << '\n';
     r = ltlf::lint(s.store(), s.formula(), s.atoms());
   } else {
-    std::vector<std::string> declared;
-    if (props)
-      for (std::size_t b = 0;;) {
-        const std::size_t c = props->find(',', b);
-        declared.push_back(props->substr(b, c - b));
-        if (c == std::string::npos) break;
-        b = c + 1;
-      }
+    const std::vector<std::string> declared = props ? split_list(*props) : std::vector<std::string>{};
     ltlf::formula_store store;
     r = ltlf::lint(store, ltlf::parse(store, take_formula(pos, file)), declared);
   }

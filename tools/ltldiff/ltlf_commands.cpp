@@ -139,13 +139,7 @@ int run_embed(args& a) {
     if (ec != std::errc() || p != end || dim == 0)
       throw usage_error("--dim must be a positive integer, not '" + *dim_text + "'");
   }
-  std::vector<std::string> props;
-  for (std::size_t begin = 0;;) {
-    const std::size_t comma = props_text->find(',', begin);
-    props.push_back(props_text->substr(begin, comma - begin));
-    if (comma == std::string::npos) break;
-    begin = comma + 1;
-  }
+  const std::vector<std::string> props = split_list(*props_text);
   ltlf::formula_store store;
   const std::vector<float> z = ltlf::embed<float>(store, ltlf::parse(store, in.take(pos)), props, dim);
   std::string out = format == "json" ? "[" : "";

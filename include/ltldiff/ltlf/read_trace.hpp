@@ -83,6 +83,55 @@ struct csv_field {
   return std::nullopt;
 }
 
+// Calls `record(line_no, line, fields)` for every CSV line that is not blank or a '#'
+// comment (CRLF accepted); returns the number of the last such line (0 if none).
+template <class Record>
+std::size_t for_each_csv_record(std::string_view text, std::string_view source, Record record) {
+  std::size_t line_no = 0, last_line = 0;
+  for (std::size_t pos = 0; pos <= text.size();) {
+    std::size_t nl = text.find('\n', pos);
+    if (nl == std::string_view::npos) nl = text.size();
+    std::string_view line = text.substr(pos, nl - pos);
+    pos = nl + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    std::size_t first = 0;
+    while (first < line.size() && is_blank(line[first])) ++first;
+    if (first == line.size() || line[first] == '#') continue;
+    last_line = line_no;
+    record(line_no, line, split_csv_line(source, line_no, line));
+  }
+  return last_line;
+}
+
+// The header row: distinct, non-empty proposition names.
+[[nodiscard]] inline std::vector<std::string> csv_header(std::string_view source, std::size_t line_no,
+                                                         const std::vector<csv_field>& fields) {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const csv_field& f = fields[i];
+    if (f.text.empty())
+      throw trace_error::create(source, line_no, f.column, "empty proposition name in the header");
+    for (std::size_t j = 0; j < names.size(); ++j)
+      if (names[j] == f.text)
+        throw trace_error::create(source, line_no, f.column,
+                                  "duplicate proposition '" + f.text + "' (also column " +
+                                      std::to_string(fields[j].column) + ")");
+    names.push_back(f.text);
+  }
+  return names;
+}
+
+// A data row must have one field per header name.
+inline void check_row_width(std::string_view source, std::size_t line_no, std::string_view line,
+                            const std::vector<csv_field>& fields, std::size_t width) {
+  if (fields.size() == width) return;
+  const std::size_t col = fields.size() > width ? fields[width].column : line.size() + 1;
+  throw trace_error::create(source, line_no, col,
+                            "expected " + std::to_string(width) + " values, found " +
+                                std::to_string(fields.size()));
+}
+
 }  // namespace detail
 
 // CSV: a header row of proposition names, then one row per step of 0/1 or true/false
@@ -92,55 +141,27 @@ struct csv_field {
 [[nodiscard]] inline trace parse_trace_csv(std::string_view text,
                                            std::string_view source = "<csv>") {
   std::vector<std::string> names;
-  std::vector<std::size_t> name_columns;
   std::vector<std::vector<bool>> rows;
-  std::size_t line_no = 0, last_line = 0;
   bool have_header = false;
-  for (std::size_t pos = 0; pos <= text.size();) {
-    std::size_t nl = text.find('\n', pos);
-    if (nl == std::string_view::npos) nl = text.size();
-    std::string_view line = text.substr(pos, nl - pos);
-    pos = nl + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    std::size_t first = 0;
-    while (first < line.size() && detail::is_blank(line[first])) ++first;
-    if (first == line.size() || line[first] == '#') continue;
-    last_line = line_no;
-    const auto fields = detail::split_csv_line(source, line_no, line);
-    if (!have_header) {
-      have_header = true;
-      for (const auto& f : fields) {
-        if (f.text.empty()) throw trace_error::create(source, line_no, f.column,
-                                                      "empty proposition name in the header");
-        for (std::size_t j = 0; j < names.size(); ++j)
-          if (names[j] == f.text)
-            throw trace_error::create(source, line_no, f.column,
-                                      "duplicate proposition '" + f.text + "' (also column " +
-                                          std::to_string(name_columns[j]) + ")");
-        names.push_back(f.text);
-        name_columns.push_back(f.column);
-      }
-      continue;
-    }
-    if (fields.size() != names.size()) {
-      const std::size_t col =
-          fields.size() > names.size() ? fields[names.size()].column : line.size() + 1;
-      throw trace_error::create(source, line_no, col,
-                                "expected " + std::to_string(names.size()) + " values, found " +
-                                    std::to_string(fields.size()));
-    }
-    std::vector<bool> row(names.size());
-    for (std::size_t j = 0; j < fields.size(); ++j) {
-      const auto v = detail::parse_bool_field(fields[j].text);
-      if (!v)
-        throw trace_error::create(source, line_no, fields[j].column,
-                                  "expected 0, 1, true or false for '" + names[j] + "', found '" +
-                                      fields[j].text + "'");
-      row[j] = *v;
-    }
-    rows.push_back(std::move(row));
-  }
+  const std::size_t last_line = detail::for_each_csv_record(
+      text, source, [&](std::size_t line_no, std::string_view line, const auto& fields) {
+        if (!have_header) {
+          names = detail::csv_header(source, line_no, fields);
+          have_header = true;
+          return;
+        }
+        detail::check_row_width(source, line_no, line, fields, names.size());
+        std::vector<bool> row(names.size());
+        for (std::size_t j = 0; j < fields.size(); ++j) {
+          const auto v = detail::parse_bool_field(fields[j].text);
+          if (!v)
+            throw trace_error::create(source, line_no, fields[j].column,
+                                      "expected 0, 1, true or false for '" + names[j] +
+                                          "', found '" + fields[j].text + "'");
+          row[j] = *v;
+        }
+        rows.push_back(std::move(row));
+      });
   if (!have_header) throw trace_error::create(source, 1, 1, "missing header row");
   if (rows.empty())
     throw trace_error::create(source, last_line + 1, 1,
