@@ -186,11 +186,14 @@ inline dfa minimise(std::vector<std::string> atoms, std::shared_ptr<bdd_manager>
     }
   }
   const std::size_t k = minterms.size();
+  // Every guard is a union of minterms, so one letter of a minterm decides its edge.
+  std::vector<std::uint64_t> letter(k);
+  for (std::size_t m = 0; m < k; ++m) letter[m] = bdd->any_sat(minterms[m]);
   std::vector<std::size_t> delta(n * k);
   for (std::size_t s = 0; s < n; ++s)
     for (std::size_t m = 0; m < k; ++m)
       for (const auto& e : edges[s])
-        if (bdd->conj(e.on, minterms[m]) != bdd_manager::zero) {
+        if (bdd->eval(e.on, letter[m])) {
           delta[s * k + m] = e.target;
           break;
         }

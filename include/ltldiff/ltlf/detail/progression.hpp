@@ -199,16 +199,16 @@ class progression {
   std::vector<branch> combine(const std::vector<branch>& x, const std::vector<branch>& y, bool is_and,
                               bdd_manager& bdd) {
     std::vector<branch> out;
+    std::unordered_map<std::uint64_t, std::size_t> where;  // (next, last) → index in out
     for (const branch& a : x)
       for (const branch& b : y) {
         const bdd_manager::id g = bdd.conj(a.guard, b.guard);
         if (g == bdd_manager::zero) continue;
         const formula n = is_and ? conj({a.next, b.next}) : disj({a.next, b.next});
         const bool l = is_and ? a.last && b.last : a.last || b.last;
-        auto same = std::find_if(out.begin(), out.end(),
-                                 [&](const branch& o) { return o.next == n && o.last == l; });
-        if (same != out.end()) same->guard = bdd.disj(same->guard, g);
-        else out.push_back({g, n, l});
+        auto [it, fresh] = where.try_emplace(std::uint64_t{n.id()} << 1 | l, out.size());
+        if (fresh) out.push_back({g, n, l});
+        else out[it->second].guard = bdd.disj(out[it->second].guard, g);
       }
     return out;
   }
