@@ -33,11 +33,10 @@ class ratio_reporter : public benchmark::ConsoleReporter {
     }
   }
 
-  // The run whose name is `name` (or starts with it), if it ran.
+  // The run named `name`, if it ran.
   [[nodiscard]] const result* find(const std::string& name) const {
-    for (const auto& [k, v] : results_)
-      if (k == name || k.rfind(name + "/", 0) == 0 || k.rfind(name, 0) == 0) return &v;
-    return nullptr;
+    const auto it = results_.find(name);
+    return it == results_.end() ? nullptr : &it->second;
   }
 
  private:

@@ -43,4 +43,20 @@ std::vector<std::string> split_list(const std::string& text);
 // Reads a whole file, or standard input for "-"; errors name the file.
 std::string read_file(const std::string& path);
 
+// Where FORMULA comes from: `-f FILE` (read before the positionals are counted) or the first
+// positional.
+struct formula_input {
+  explicit formula_input(args& a) : file(a.option("-f")) {}
+  [[nodiscard]] std::size_t positionals_taken() const { return file ? 0 : 1; }
+  [[nodiscard]] bool from_stdin() const { return file && *file == "-"; }
+  // Reads the formula, consuming its positional if it is one.
+  std::string take(std::vector<std::string>& positionals) const {
+    if (file) return read_file(*file);
+    std::string text = std::move(positionals.front());
+    positionals.erase(positionals.begin());
+    return text;
+  }
+  std::optional<std::string> file;
+};
+
 }  // namespace ltldiff::cli

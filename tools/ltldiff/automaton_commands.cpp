@@ -9,14 +9,6 @@ namespace ltldiff::cli {
 
 namespace {
 
-// FORMULA, or -f FILE, as the first positional (the same rule as parse/check).
-std::string take_formula(std::vector<std::string>& pos, const std::optional<std::string>& file) {
-  if (file) return read_file(*file);
-  std::string text = std::move(pos.front());
-  pos.erase(pos.begin());
-  return text;
-}
-
 ltlf::trace read_trace_argument(const std::vector<std::string>& pos, const std::optional<std::string>& compact,
                                 const std::vector<std::string>& atoms) {
   if (compact) return ltlf::parse_trace_string(*compact, atoms, "--trace");
@@ -27,10 +19,10 @@ ltlf::trace read_trace_argument(const std::vector<std::string>& pos, const std::
 
 int run_dfa(args& a) {
   const bool dot = a.flag("--dot");
-  const auto file = a.option("-f");
-  std::vector<std::string> pos = a.positionals(file ? 0 : 1, file ? 0 : 1);
+  const formula_input in(a);
+  std::vector<std::string> pos = a.positionals(in.positionals_taken(), in.positionals_taken());
   ltlf::formula_store store;
-  const ltlf::dfa d = ltlf::to_dfa(store, ltlf::parse(store, take_formula(pos, file)));
+  const ltlf::dfa d = ltlf::to_dfa(store, ltlf::parse(store, in.take(pos)));
   std::cout << (dot ? d.to_dot() : d.summary());
   return 0;
 }
@@ -51,11 +43,11 @@ int run_equiv(args& a) {
 
 int run_monitor(args& a) {
   const auto compact = a.option("--trace");
-  const auto file = a.option("-f");
-  const std::size_t want = (file ? 0 : 1) + (compact ? 0 : 1);
+  const formula_input in(a);
+  const std::size_t want = in.positionals_taken() + (compact ? 0 : 1);
   std::vector<std::string> pos = a.positionals(want, want);
   ltlf::formula_store store;
-  const ltlf::formula f = ltlf::parse(store, take_formula(pos, file));
+  const ltlf::formula f = ltlf::parse(store, in.take(pos));
   ltlf::dfa_monitor m(ltlf::to_dfa(store, f));
   const ltlf::trace tr = read_trace_argument(pos, compact, m.automaton().atoms());
   std::string out;
@@ -67,18 +59,18 @@ int run_monitor(args& a) {
 
 int run_lint(args& a) {
   const auto props = a.option("--props");
-  const auto file = a.option("-f");
-  std::vector<std::string> pos = a.positionals(file ? 0 : 1, file ? 0 : 1);
+  const formula_input in(a);
+  std::vector<std::string> pos = a.positionals(in.positionals_taken(), in.positionals_taken());
   ltlf::lint_report r;
-  const std::string arg = file ? std::string() : pos[0];
-  if (!file && arg.size() > 5 && arg.ends_with(".json")) {
+  const std::string arg = in.file ? std::string() : pos[0];
+  if (!in.file && arg.size() > 5 && arg.ends_with(".json")) {
     spec::task_spec s = spec::task_spec::read_file(arg);
     std::cout << s.task() << ": " << s.ltl_formula() << '\n';
     r = ltlf::lint(s.store(), s.formula(), s.atoms());
   } else {
     const std::vector<std::string> declared = props ? split_list(*props) : std::vector<std::string>{};
     ltlf::formula_store store;
-    r = ltlf::lint(store, ltlf::parse(store, take_formula(pos, file)), declared);
+    r = ltlf::lint(store, ltlf::parse(store, in.take(pos)), declared);
   }
   std::cout << r.to_string();
   return r.usable() ? 0 : 1;

@@ -299,13 +299,10 @@ template <class Atom>
   }
   if (atoms.size() > 64) throw error("ltlf: a DFA alphabet has at most 64 propositions");
   if (!bdd) bdd = std::make_shared<detail::bdd_manager>();
-  std::vector<int> vars(store.atoms().size(), -1);
-  for (std::size_t i = 0; i < atoms.size(); ++i)
-    if (auto a = store.find_atom(atom_traits<Atom>::from_string(atoms[i]))) vars[*a] = static_cast<int>(i);
   for (const std::string& u : used)
     if (std::find(atoms.begin(), atoms.end(), u) == atoms.end())
       throw detail::missing_proposition(u, atoms, "the alphabet's");
-  detail::progression<Atom> prog(store, vars);
+  detail::progression<Atom> prog(store, detail::alphabet_vars(store, atoms));
   // States: (what the rest must satisfy, may the trace end here).
   std::map<std::pair<std::uint32_t, bool>, std::size_t> index;
   std::vector<std::pair<formula, bool>> states{{prog.canonical(prog.nnf(f)), false}};
@@ -333,17 +330,12 @@ struct equivalence {
   bool first_accepts = false;    // ... and whether it is the first formula
 };
 
-// Decides f ≡ g on non-empty finite traces by a breadth-first search of the product of
-// their minimal DFAs (over the union of their atoms).
-template <class Atom>
-[[nodiscard]] equivalence check_equivalence(basic_formula_store<Atom>& store, formula f, formula g) {
-  std::vector<std::string> atoms = program(store, f).atoms();
-  const std::vector<std::string> more = program(store, g).atoms();
-  atoms.insert(atoms.end(), more.begin(), more.end());
-  std::sort(atoms.begin(), atoms.end());
-  atoms.erase(std::unique(atoms.begin(), atoms.end()), atoms.end());
-  auto bdd = std::make_shared<detail::bdd_manager>();
-  const dfa a = to_dfa(store, f, atoms, bdd), b = to_dfa(store, g, atoms, bdd);
+// Compares two automata over the same alphabet and guard manager (to_dfa with the same
+// `atoms` and `bdd`) by a breadth-first search of their product.
+[[nodiscard]] inline equivalence compare(const dfa& a, const dfa& b) {
+  if (a.atoms() != b.atoms() || a.bdd() != b.bdd())
+    throw error("ltlf: compare() needs automata built over one alphabet and guard manager");
+  detail::bdd_manager* const bdd = a.bdd().get();
   std::map<std::pair<std::size_t, std::size_t>, std::pair<std::pair<std::size_t, std::size_t>, std::uint64_t>> parent;
   std::deque<std::pair<std::size_t, std::size_t>> queue{{0, 0}};
   parent[{0, 0}] = {{SIZE_MAX, SIZE_MAX}, 0};
@@ -368,6 +360,19 @@ template <class Atom>
       }
   }
   return {};
+}
+
+// Decides f ≡ g on non-empty finite traces: their minimal DFAs over the union of their atoms,
+// compared.
+template <class Atom>
+[[nodiscard]] equivalence check_equivalence(basic_formula_store<Atom>& store, formula f, formula g) {
+  std::vector<std::string> atoms = program(store, f).atoms();
+  const std::vector<std::string> more = program(store, g).atoms();
+  atoms.insert(atoms.end(), more.begin(), more.end());
+  std::sort(atoms.begin(), atoms.end());
+  atoms.erase(std::unique(atoms.begin(), atoms.end()), atoms.end());
+  auto bdd = std::make_shared<detail::bdd_manager>();
+  return compare(to_dfa(store, f, atoms, bdd), to_dfa(store, g, atoms, bdd));
 }
 
 }  // namespace ltldiff::ltlf

@@ -159,7 +159,8 @@ template <class Atom>
     end[k] = std::max(end[k], k + 1);
     if (parents[k] != SIZE_MAX) end[parents[k]] = std::max(end[parents[k]], end[k]);
   }
-  const auto equivalent = [&](formula g) { return check_equivalence(store, f, g).equivalent; };
+  // f's own automaton is built once; each replacement is compared with it.
+  const auto equivalent = [&](formula g) { return compare(d, to_dfa(store, g, atoms, bdd)).equivalent; };
   for (std::size_t k = 1; k < occurrences.size(); ++k) {
     const formula o = occurrences[k];
     if (o.is(op::true_) || o.is(op::false_)) continue;

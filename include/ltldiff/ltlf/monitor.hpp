@@ -82,7 +82,7 @@ template <class Atom>
 class progression_monitor {
  public:
   progression_monitor(basic_formula_store<Atom>& store, formula f, const std::vector<std::string>& atoms)
-      : prog_(store, vars(store, atoms)), atoms_(atoms), start_(prog_.canonical(prog_.nnf(f))),
+      : prog_(store, detail::alphabet_vars(store, atoms)), start_(prog_.canonical(prog_.nnf(f))),
         now_(start_) {}
 
   verdict step(std::uint64_t letter) {
@@ -96,14 +96,7 @@ class progression_monitor {
   [[nodiscard]] formula obligation() const noexcept { return now_; }
 
  private:
-  static std::vector<int> vars(const basic_formula_store<Atom>& store, const std::vector<std::string>& atoms) {
-    std::vector<int> v(store.atoms().size(), -1);
-    for (std::size_t i = 0; i < atoms.size(); ++i)
-      if (auto a = store.find_atom(atom_traits<Atom>::from_string(atoms[i]))) v[*a] = static_cast<int>(i);
-    return v;
-  }
   detail::progression<Atom> prog_;
-  std::vector<std::string> atoms_;
   formula start_, now_;
 };
 

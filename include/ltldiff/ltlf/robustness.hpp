@@ -174,26 +174,20 @@ class robustness_evaluator {
             if (t + 1 < T) g[t + 1] += g[t] * (1 - w);
           }
           break;
-        case op::until: case op::weak_until:  // max(b, min(a, v'))
+        // U, W: max(b, min(a, v')); R: min(b, max(a, v')) — the same recursion, dual ops.
+        case op::until: case op::weak_until: case op::release: {
+          const bool r = ins.kind == op::release;
           for (std::size_t t = 0; t < T; ++t) {
             const Scalar next = t + 1 < T ? v[t + 1] : end;
-            const Scalar inner = f.min(a[t], next);
-            const Scalar wb = f.dmax(b[t], inner), wa = f.dmin(a[t], next);
+            const Scalar inner = r ? f.max(a[t], next) : f.min(a[t], next);
+            const Scalar wb = r ? f.dmin(b[t], inner) : f.dmax(b[t], inner);
+            const Scalar wa = r ? f.dmax(a[t], next) : f.dmin(a[t], next);
             gb[t] += g[t] * wb;
             ga[t] += g[t] * (1 - wb) * wa;
             if (t + 1 < T) g[t + 1] += g[t] * (1 - wb) * (1 - wa);
           }
           break;
-        case op::release:  // min(b, max(a, v'))
-          for (std::size_t t = 0; t < T; ++t) {
-            const Scalar next = t + 1 < T ? v[t + 1] : end;
-            const Scalar inner = f.max(a[t], next);
-            const Scalar wb = f.dmin(b[t], inner), wa = f.dmax(a[t], next);
-            gb[t] += g[t] * wb;
-            ga[t] += g[t] * (1 - wb) * wa;
-            if (t + 1 < T) g[t + 1] += g[t] * (1 - wb) * (1 - wa);
-          }
-          break;
+        }
       }
     }
     return values_[(m - 1) * T];

@@ -18,6 +18,16 @@ namespace ltldiff::ltlf::detail {
 // The recursive steps below recurse over the formula; deeper formulas are refused.
 inline constexpr std::uint32_t automaton_max_depth = 1000;
 
+// The BDD variable of each of the store's atoms: its position in `atoms`, or -1.
+template <class Atom>
+[[nodiscard]] std::vector<int> alphabet_vars(const basic_formula_store<Atom>& store,
+                                             const std::vector<std::string>& atoms) {
+  std::vector<int> vars(store.atoms().size(), -1);
+  for (std::size_t i = 0; i < atoms.size(); ++i)
+    if (auto a = store.find_atom(atom_traits<Atom>::from_string(atoms[i]))) vars[*a] = static_cast<int>(i);
+  return vars;
+}
+
 template <class Atom>
 class progression {
  public:
