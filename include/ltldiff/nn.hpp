@@ -1,0 +1,9 @@
+// ltldiff/nn.hpp — the neural-network module: MLP, activations, optimisers, time embedding,
+// noise, and safetensors weights.
+#pragma once
+
+#include "ltldiff/nn/activation.hpp"
+#include "ltldiff/nn/mlp.hpp"
+#include "ltldiff/nn/optimizer.hpp"
+#include "ltldiff/nn/random.hpp"
+#include "ltldiff/nn/time_embedding.hpp"

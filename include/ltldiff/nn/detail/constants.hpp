@@ -1,0 +1,29 @@
+// ltldiff/nn/detail/constants.hpp — per-scalar constants of the nn and diffusion modules.
+#pragma once
+
+namespace ltldiff::nn::detail {
+
+template <class Scalar> struct constants;
+
+template <> struct constants<float> {
+  // Above this, softplus(x) == x and tanh(softplus(x)) == 1 to working precision: Mish clamps
+  // its exp() argument here so e^x (e^x + 2) never overflows.
+  static constexpr float exp_clamp = 20.0f;
+  // Largest argument exp() takes without overflowing (to +inf) in this type.
+  static constexpr float exp_max = 80.0f;
+  // Smallest norm a target gradient is normalised from; below it the direction is noise.
+  static constexpr float tiny_norm = 1e-12f;
+  // Central-difference step and tolerance for gradient checks.
+  static constexpr float fd_step = 1e-2f;
+  static constexpr float fd_tolerance = 5e-2f;
+};
+
+template <> struct constants<double> {
+  static constexpr double exp_clamp = 40.0;
+  static constexpr double exp_max = 700.0;
+  static constexpr double tiny_norm = 1e-30;
+  static constexpr double fd_step = 1e-6;
+  static constexpr double fd_tolerance = 1e-6;
+};
+
+}  // namespace ltldiff::nn::detail

@@ -1,0 +1,369 @@
+// ltldiff/nn/mlp.hpp — a multilayer perceptron over batches (one column per sample): forward as
+// one matrix product per layer, a hand-written backward pass, optional FiLM conditioning, and
+// all parameters in one flat vector (so optimisers, EMA, clipping and I/O see one buffer).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <random>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ltldiff/error.hpp"
+#include "ltldiff/nn/activation.hpp"
+
+namespace ltldiff::nn {
+
+enum class init_scheme : std::uint8_t {
+  automatic,  // He for relu / silu / mish, Xavier for tanh / identity
+  he,         // normal, std = sqrt(2 / fan_in)
+  xavier,     // uniform on ±sqrt(6 / (fan_in + fan_out))
+};
+
+struct mlp_config {
+  // input, hidden..., output; at least two entries, all > 0.
+  std::vector<std::size_t> widths;
+  // After every hidden layer; the output layer is linear.
+  activation hidden = activation::relu;
+  // > 0: FiLM — every hidden layer's activated output h becomes (1 + γ) ⊙ h + β, with
+  // [γ; β] = F c + f an affine map of a conditioning vector c of this size.
+  std::size_t film_dim = 0;
+};
+
+// Intermediate buffers of inference; reused between calls so the hot path does not allocate.
+template <class Scalar>
+class mlp_workspace {
+ public:
+  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  // Layer l's output (pre-activation until the layer has run, then activated and modulated).
+  std::vector<matrix> out;
+  matrix film;  // [γ; β] of the current layer
+};
+
+// What backward needs from a training forward pass.
+template <class Scalar>
+class mlp_tape {
+ public:
+  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  matrix input, cond;
+  std::vector<matrix> pre;   // pre-activation of each layer (the last is the output)
+  std::vector<matrix> act;   // activated hidden output before FiLM (FiLM only)
+  std::vector<matrix> film;  // [γ; β] of each hidden layer (FiLM only)
+  std::vector<matrix> next;  // input of layer l + 1 (activated, modulated)
+};
+
+// Invariant: parameters() holds, for each layer l in order, W_l (out × in, column-major), b_l,
+// and with FiLM F_l (2·out × film_dim, column-major), f_l; each block starts at a multiple of
+// 16 scalars (64 bytes for float) so every weight matrix is aligned for vector loads.
+template <class Scalar>
+class mlp {
+ public:
+  using scalar = Scalar;
+  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  using matrix_map = Eigen::Map<matrix>;
+  using const_matrix_map = Eigen::Map<const matrix>;
+  using vector_map = Eigen::Map<vector>;
+  using const_vector_map = Eigen::Map<const vector>;
+
+  // Weights initialised from `engine`, biases and FiLM maps zero (FiLM starts as identity).
+  // `output_scale` multiplies the last layer's initial weights.
+  template <class Engine>
+  mlp(mlp_config config, Engine& engine, init_scheme init = init_scheme::automatic,
+      Scalar output_scale = 1)
+      : mlp(std::move(config)) {
+    initialise(engine, init, output_scale);
+  }
+  // All parameters zero; for loading weights.
+  explicit mlp(mlp_config config) : config_(std::move(config)) {
+    if (config_.widths.size() < 2) throw error("mlp: needs at least input and output widths");
+    for (std::size_t i = 0; i < config_.widths.size(); ++i)
+      if (config_.widths[i] == 0)
+        throw dimension_error("mlp: width " + std::to_string(i) + " is 0", 1, 0);
+    std::size_t at = 0;
+    for (std::size_t l = 0; l + 1 < config_.widths.size(); ++l) {
+      block b;
+      b.in = config_.widths[l];
+      b.out = config_.widths[l + 1];
+      b.w = at, at = align(at + b.in * b.out);
+      b.b = at, at = align(at + b.out);
+      if (film(l)) {
+        b.f = at, at = align(at + 2 * b.out * config_.film_dim);
+        b.fb = at, at = align(at + 2 * b.out);
+      }
+      blocks_.push_back(b);
+    }
+    params_ = vector::Zero(static_cast<Eigen::Index>(at));
+  }
+
+  [[nodiscard]] const mlp_config& config() const noexcept { return config_; }
+  [[nodiscard]] std::size_t layers() const noexcept { return blocks_.size(); }
+  [[nodiscard]] std::size_t input_size() const noexcept { return config_.widths.front(); }
+  [[nodiscard]] std::size_t output_size() const noexcept { return config_.widths.back(); }
+  [[nodiscard]] std::size_t film_dim() const noexcept { return config_.film_dim; }
+  // Layer l is followed by FiLM (hidden layers only).
+  [[nodiscard]] bool film(std::size_t l) const noexcept {
+    return config_.film_dim > 0 && l + 2 < config_.widths.size();
+  }
+
+  // The flat parameter vector and views of its blocks. Gradients use the same layout.
+  [[nodiscard]] vector& parameters() noexcept { return params_; }
+  [[nodiscard]] const vector& parameters() const noexcept { return params_; }
+  [[nodiscard]] matrix_map weight(std::size_t l) { return mat(params_.data(), l, &block::w); }
+  [[nodiscard]] const_matrix_map weight(std::size_t l) const {
+    return mat(params_.data(), l, &block::w);
+  }
+  [[nodiscard]] vector_map bias(std::size_t l) { return vec(params_.data(), l, &block::b); }
+  [[nodiscard]] const_vector_map bias(std::size_t l) const {
+    return vec(params_.data(), l, &block::b);
+  }
+  [[nodiscard]] matrix_map film_weight(std::size_t l) { return mat(params_.data(), l, &block::f); }
+  [[nodiscard]] const_matrix_map film_weight(std::size_t l) const {
+    return mat(params_.data(), l, &block::f);
+  }
+  [[nodiscard]] vector_map film_bias(std::size_t l) { return vec(params_.data(), l, &block::fb); }
+  [[nodiscard]] const_vector_map film_bias(std::size_t l) const {
+    return vec(params_.data(), l, &block::fb);
+  }
+  // The same views into a gradient (or any vector laid out like parameters()).
+  [[nodiscard]] matrix_map weight_of(vector& g, std::size_t l) const {
+    return mat(g.data(), l, &block::w);
+  }
+  [[nodiscard]] vector_map bias_of(vector& g, std::size_t l) const {
+    return vec(g.data(), l, &block::b);
+  }
+  [[nodiscard]] matrix_map film_weight_of(vector& g, std::size_t l) const {
+    return mat(g.data(), l, &block::f);
+  }
+  [[nodiscard]] vector_map film_bias_of(vector& g, std::size_t l) const {
+    return vec(g.data(), l, &block::fb);
+  }
+
+  // ---- inference ----
+
+  // Outputs (output_size × B) for inputs x (input_size × B); with FiLM, c is film_dim × B.
+  [[nodiscard]] matrix forward(const Eigen::Ref<const matrix>& x) const {
+    mlp_workspace<Scalar> ws;
+    return forward(ws, x);
+  }
+  [[nodiscard]] matrix forward(const Eigen::Ref<const matrix>& x,
+                               const Eigen::Ref<const matrix>& c) const {
+    mlp_workspace<Scalar> ws;
+    return forward(ws, x, c);
+  }
+  const matrix& forward(mlp_workspace<Scalar>& ws, const Eigen::Ref<const matrix>& x) const {
+    check_input(x.rows(), x.cols());
+    require_film(false);
+    first_layer(ws, x);
+    return forward_preactivated(ws);
+  }
+  const matrix& forward(mlp_workspace<Scalar>& ws, const Eigen::Ref<const matrix>& x,
+                        const Eigen::Ref<const matrix>& c) const {
+    check_input(x.rows(), x.cols());
+    check_cond(c.rows(), c.cols(), x.cols());
+    first_layer(ws, x);
+    return forward_preactivated(ws, &c);
+  }
+
+  // The first layer's pre-activation buffer (widths[1] × B), for callers that compute
+  // W_0 x + b_0 themselves — e.g. from parts of x that stay constant over many calls, using
+  // column blocks of weight(0). Then forward_preactivated() runs the rest.
+  matrix& first_preactivation(mlp_workspace<Scalar>& ws, Eigen::Index batch) const {
+    ws.out.resize(blocks_.size());
+    ws.out[0].resize(static_cast<Eigen::Index>(blocks_[0].out), batch);
+    return ws.out[0];
+  }
+  const matrix& forward_preactivated(mlp_workspace<Scalar>& ws,
+                                     const Eigen::Ref<const matrix>* c = nullptr) const {
+    if (c == nullptr) require_film(false);
+    const std::size_t L = blocks_.size();
+    const Eigen::Index B = ws.out[0].cols();
+    for (std::size_t l = 0; l + 1 < L; ++l) {
+      apply_activation(config_.hidden, ws.out[l]);
+      if (film(l)) {
+        ws.film.noalias() = film_weight(l) * *c;
+        ws.film.colwise() += film_bias(l);
+        const auto n = static_cast<Eigen::Index>(blocks_[l].out);
+        ws.out[l].array() =
+            ws.out[l].array() * (Scalar(1) + ws.film.topRows(n).array()) +
+            ws.film.bottomRows(n).array();
+      }
+      ws.out[l + 1].resize(static_cast<Eigen::Index>(blocks_[l + 1].out), B);
+      ws.out[l + 1].noalias() = weight(l + 1) * ws.out[l];
+      ws.out[l + 1].colwise() += bias(l + 1);
+    }
+    return ws.out[L - 1];
+  }
+
+  // ---- training ----
+
+  // Forward pass that records what backward() needs. Returns the outputs.
+  const matrix& forward(mlp_tape<Scalar>& tape, const Eigen::Ref<const matrix>& x) const {
+    check_input(x.rows(), x.cols());
+    require_film(false);
+    tape.cond.resize(0, 0);
+    return record(tape, x);
+  }
+  const matrix& forward(mlp_tape<Scalar>& tape, const Eigen::Ref<const matrix>& x,
+                        const Eigen::Ref<const matrix>& c) const {
+    check_input(x.rows(), x.cols());
+    check_cond(c.rows(), c.cols(), x.cols());
+    tape.cond = c;
+    return record(tape, x);
+  }
+
+  // Adds ∂L/∂θ to `grad` (laid out like parameters()) given dy = ∂L/∂output for the batch
+  // recorded in `tape`. If dx (dc) is given it receives ∂L/∂input (∂L/∂conditioning).
+  void backward(const mlp_tape<Scalar>& tape, const Eigen::Ref<const matrix>& dy, vector& grad,
+                matrix* dx = nullptr, matrix* dc = nullptr) const {
+    const std::size_t L = blocks_.size();
+    if (dy.rows() != static_cast<Eigen::Index>(output_size()) ||
+        dy.cols() != tape.input.cols())
+      throw dimension_error("mlp backward: output gradient is " + shape(dy.rows(), dy.cols()) +
+                                ", expected " + shape(static_cast<Eigen::Index>(output_size()),
+                                                      tape.input.cols()),
+                            output_size(), static_cast<std::size_t>(dy.rows()));
+    if (grad.size() != params_.size()) grad = vector::Zero(params_.size());
+    if (dc != nullptr) *dc = matrix::Zero(tape.cond.rows(), tape.cond.cols());
+    matrix da = dy, dh;
+    for (std::size_t l = L; l-- > 0;) {
+      const matrix& in = l == 0 ? tape.input : tape.next[l - 1];
+      weight_of(grad, l).noalias() += da * in.transpose();
+      bias_of(grad, l) += da.rowwise().sum();
+      if (l == 0) {
+        if (dx != nullptr) *dx = weight(0).transpose() * da;
+        break;
+      }
+      dh.noalias() = weight(l).transpose() * da;  // ∂L/∂(input of layer l)
+      const std::size_t k = l - 1;
+      if (film(k)) {
+        const auto n = static_cast<Eigen::Index>(blocks_[k].out);
+        matrix dfilm(2 * n, dh.cols());
+        dfilm.topRows(n) = dh.cwiseProduct(tape.act[k]);
+        dfilm.bottomRows(n) = dh;
+        film_weight_of(grad, k).noalias() += dfilm * tape.cond.transpose();
+        film_bias_of(grad, k) += dfilm.rowwise().sum();
+        if (dc != nullptr) dc->noalias() += film_weight(k).transpose() * dfilm;
+        dh.array() *= Scalar(1) + tape.film[k].topRows(n).array();
+      }
+      activation_backward(config_.hidden, tape.pre[k], dh);
+      da.swap(dh);
+    }
+  }
+
+ private:
+  struct block {
+    std::size_t in = 0, out = 0;
+    std::size_t w = 0, b = 0, f = 0, fb = 0;  // offsets into the flat parameter vector
+  };
+
+  [[nodiscard]] static std::size_t align(std::size_t n) noexcept { return (n + 15) / 16 * 16; }
+  [[nodiscard]] static std::string shape(Eigen::Index r, Eigen::Index c) {
+    return std::to_string(r) + "×" + std::to_string(c);
+  }
+
+  [[nodiscard]] Eigen::Index rows_of(std::size_t l, std::size_t block::*field) const noexcept {
+    const block& b = blocks_[l];
+    return static_cast<Eigen::Index>(field == &block::w || field == &block::b ? b.out : 2 * b.out);
+  }
+  [[nodiscard]] Eigen::Index cols_of(std::size_t l, std::size_t block::*field) const noexcept {
+    return static_cast<Eigen::Index>(field == &block::w ? blocks_[l].in : config_.film_dim);
+  }
+  template <class P>
+  [[nodiscard]] auto mat(P* base, std::size_t l, std::size_t block::*field) const {
+    using map = std::conditional_t<std::is_const_v<P>, const_matrix_map, matrix_map>;
+    return map(base + blocks_[l].*field, rows_of(l, field), cols_of(l, field));
+  }
+  template <class P>
+  [[nodiscard]] auto vec(P* base, std::size_t l, std::size_t block::*field) const {
+    using map = std::conditional_t<std::is_const_v<P>, const_vector_map, vector_map>;
+    return map(base + blocks_[l].*field, rows_of(l, field));
+  }
+
+  void check_input(Eigen::Index rows, Eigen::Index cols) const {
+    if (rows != static_cast<Eigen::Index>(input_size()))
+      throw dimension_error("mlp: input has " + std::to_string(rows) + " rows, expected " +
+                                std::to_string(input_size()),
+                            input_size(), static_cast<std::size_t>(rows));
+    if (cols == 0) throw dimension_error("mlp: empty batch", 1, 0);
+  }
+  void check_cond(Eigen::Index rows, Eigen::Index cols, Eigen::Index batch) const {
+    require_film(true);
+    if (rows != static_cast<Eigen::Index>(config_.film_dim) || cols != batch)
+      throw dimension_error("mlp: conditioning is " + shape(rows, cols) + ", expected " +
+                                shape(static_cast<Eigen::Index>(config_.film_dim), batch),
+                            config_.film_dim, static_cast<std::size_t>(rows));
+  }
+  void require_film(bool given) const {
+    if (given && config_.film_dim == 0)
+      throw error("mlp: conditioning given to a network without FiLM");
+    if (!given && config_.film_dim > 0 && blocks_.size() > 1)
+      throw error("mlp: the network has FiLM; pass its conditioning (" +
+                  std::to_string(config_.film_dim) + " rows)");
+  }
+
+  void first_layer(mlp_workspace<Scalar>& ws, const Eigen::Ref<const matrix>& x) const {
+    matrix& a = first_preactivation(ws, x.cols());
+    a.noalias() = weight(0) * x;
+    a.colwise() += bias(0);
+  }
+
+  const matrix& record(mlp_tape<Scalar>& tape, const Eigen::Ref<const matrix>& x) const {
+    const std::size_t L = blocks_.size();
+    tape.input = x;
+    tape.pre.resize(L);
+    tape.next.resize(L - 1);
+    tape.act.resize(L - 1);
+    tape.film.resize(L - 1);
+    for (std::size_t l = 0; l < L; ++l) {
+      const matrix& in = l == 0 ? tape.input : tape.next[l - 1];
+      tape.pre[l].noalias() = weight(l) * in;
+      tape.pre[l].colwise() += bias(l);
+      if (l + 1 == L) break;
+      matrix& h = tape.next[l];
+      h = tape.pre[l];
+      apply_activation(config_.hidden, h);
+      if (film(l)) {
+        const auto n = static_cast<Eigen::Index>(blocks_[l].out);
+        tape.act[l] = h;
+        tape.film[l].noalias() = film_weight(l) * tape.cond;
+        tape.film[l].colwise() += film_bias(l);
+        h.array() = h.array() * (Scalar(1) + tape.film[l].topRows(n).array()) +
+                    tape.film[l].bottomRows(n).array();
+      }
+    }
+    return tape.pre[L - 1];
+  }
+
+  template <class Engine>
+  void initialise(Engine& engine, init_scheme init, Scalar output_scale) {
+    if (init == init_scheme::automatic)
+      init = config_.hidden == activation::tanh || config_.hidden == activation::identity
+                 ? init_scheme::xavier
+                 : init_scheme::he;
+    for (std::size_t l = 0; l < blocks_.size(); ++l) {
+      const double fan_in = static_cast<double>(blocks_[l].in);
+      const double fan_out = static_cast<double>(blocks_[l].out);
+      const double scale = l + 1 == blocks_.size() ? static_cast<double>(output_scale) : 1.0;
+      auto w = weight(l);
+      // Column by column in storage order, so the draw sequence is fixed by the shapes alone.
+      if (init == init_scheme::he) {
+        std::normal_distribution<double> d(0.0, std::sqrt(2.0 / fan_in));
+        for (Eigen::Index i = 0; i < w.size(); ++i) w.data()[i] = Scalar(scale * d(engine));
+      } else {
+        const double a = std::sqrt(6.0 / (fan_in + fan_out));
+        std::uniform_real_distribution<double> d(-a, a);
+        for (Eigen::Index i = 0; i < w.size(); ++i) w.data()[i] = Scalar(scale * d(engine));
+      }
+    }
+  }
+
+  mlp_config config_;
+  std::vector<block> blocks_;
+  vector params_;
+};
+
+}  // namespace ltldiff::nn
