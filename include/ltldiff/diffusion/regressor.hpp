@@ -1,0 +1,185 @@
+// ltldiff/diffusion/regressor.hpp — the satisfaction regressor g_φ(τ_all, z_φ, t): an MLP on the
+// joint trajectory that predicts the (normalised) gradient of φ's smooth robustness and,
+// optionally, a satisfaction logit; its loss (the paper's Eq. for L_reg); its training data;
+// and its trainer.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <random>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ltldiff/diffusion/detail/training_loop.hpp"
+#include "ltldiff/diffusion/network.hpp"
+#include "ltldiff/diffusion/satisfaction.hpp"
+#include "ltldiff/diffusion/schedule.hpp"
+#include "ltldiff/diffusion/train_options.hpp"
+#include "ltldiff/error.hpp"
+#include "ltldiff/nn/random.hpp"
+
+namespace ltldiff::diffusion {
+
+struct regressor_config {
+  std::size_t joint_size = 0;       // N agents × trajectory size
+  std::size_t embedding_size = 128;  // z_φ
+  std::size_t time_size = 64;
+  std::vector<std::size_t> hidden{256, 256};
+  nn::activation act = nn::activation::mish;
+  // One more output: the logit of "τ_all satisfies φ", trained by the BCE term.
+  bool predict_satisfaction = true;
+
+  [[nodiscard]] network_config network() const {
+    return {joint_size, embedding_size, time_size, joint_size + (predict_satisfaction ? 1u : 0u),
+            hidden, act};
+  }
+};
+
+template <class Scalar = float>
+class regressor {
+ public:
+  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  template <class Engine>
+  regressor(regressor_config config, Engine& engine) : config_(config), net_(config.network(), engine) {}
+  explicit regressor(regressor_config config) : config_(config), net_(config.network()) {}
+
+  [[nodiscard]] const regressor_config& config() const noexcept { return config_; }
+  [[nodiscard]] conditioned_network<Scalar>& network() noexcept { return net_; }
+  [[nodiscard]] const conditioned_network<Scalar>& network() const noexcept { return net_; }
+
+  // Rows 0 … joint_size − 1: the predicted gradient; the last row (if any): the logit.
+  [[nodiscard]] matrix predict(const Eigen::Ref<const matrix>& joint, const Eigen::Ref<const matrix>& z,
+                               std::span<const std::size_t> t) const {
+    return net_.forward(joint, z, t);
+  }
+
+ private:
+  regressor_config config_;
+  conditioned_network<Scalar> net_;
+};
+
+struct regressor_loss_weights {
+  double norm = 0.01;  // on max(0, ‖g‖ − 1)²
+  double bce = 0.1;    // on the satisfaction cross-entropy
+};
+
+// L = mean_j [ ‖g_j − g*_j‖² + w_n max(0, ‖g_j‖ − 1)² + w_b BCE(σ(ℓ_j), s_j) ] for outputs
+// (g; ℓ) of the regressor; writes ∂L/∂output into d (same shape). Without a logit row, the BCE
+// term is absent (the paper: "when satisfaction labels are available").
+template <class Scalar>
+Scalar regressor_loss(const Eigen::Ref<const Eigen::Matrix<Scalar, -1, -1>>& out,
+                      const Eigen::Ref<const Eigen::Matrix<Scalar, -1, -1>>& target,
+                      std::span<const Scalar> satisfied, Eigen::Matrix<Scalar, -1, -1>& d,
+                      regressor_loss_weights w = {}) {
+  const Eigen::Index n = target.rows(), B = target.cols();
+  const bool logit = out.rows() == n + 1;
+  if (out.cols() != B || (out.rows() != n && !logit) ||
+      (logit && satisfied.size() != static_cast<std::size_t>(B)))
+    throw dimension_error("regressor loss: output is " + std::to_string(out.rows()) + "×" +
+                              std::to_string(out.cols()) + ", target " + std::to_string(n) +
+                              "×" + std::to_string(B) + ", " + std::to_string(satisfied.size()) +
+                              " labels",
+                          static_cast<std::size_t>(n), static_cast<std::size_t>(out.rows()));
+  d.resize(out.rows(), B);
+  Scalar loss = 0;
+  const Scalar inv_b = Scalar(1) / Scalar(B);
+  for (Eigen::Index j = 0; j < B; ++j) {
+    const auto g = out.col(j).head(n);
+    const auto e = g - target.col(j);
+    loss += e.squaredNorm();
+    d.col(j).head(n) = Scalar(2) * e;
+    const Scalar norm = g.norm();
+    if (norm > 1) {
+      loss += Scalar(w.norm) * (norm - 1) * (norm - 1);
+      d.col(j).head(n) += Scalar(2 * w.norm) * (norm - 1) / norm * g;
+    }
+    if (logit) {
+      const Scalar l = out(n, j), s = satisfied[static_cast<std::size_t>(j)];
+      // BCE(σ(l), s) = softplus(l) − s·l, computed without overflow; ∂/∂l = σ(l) − s.
+      const Scalar softplus = std::max(l, Scalar(0)) + std::log1p(std::exp(-std::abs(l)));
+      loss += Scalar(w.bce) * (softplus - s * l);
+      d(n, j) = Scalar(w.bce) * (Scalar(1) / (Scalar(1) + std::exp(-l)) - s);
+    }
+  }
+  d *= inv_b;
+  return loss * inv_b;
+}
+
+// Draws the regressor's training batches: clean joint trajectories from a dataset, noised to a
+// uniform step t; the target g* = ∇ρ/‖∇ρ‖ and label (ρ_exact > 0) of the noised trajectory.
+template <class Scalar>
+class regressor_data {
+ public:
+  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  // joints: joint_size × M clean trajectories; embedding: z_φ (one column).
+  regressor_data(matrix joints, matrix embedding, satisfaction<Scalar>& target,
+                 const noise_schedule& schedule)
+      : joints_(std::move(joints)), z_(std::move(embedding)), target_(&target), schedule_(&schedule) {
+    if (joints_.cols() == 0) throw error("regressor data: no trajectories");
+    if (static_cast<std::size_t>(joints_.rows()) != target.layout().size())
+      throw dimension_error("regressor data: trajectories have " + std::to_string(joints_.rows()) +
+                                " rows, the layout " + std::to_string(target.layout().size()),
+                            target.layout().size(), static_cast<std::size_t>(joints_.rows()));
+  }
+
+  [[nodiscard]] const matrix& embedding() const noexcept { return z_; }
+
+  struct batch {
+    matrix noisy, target;
+    std::vector<std::size_t> t;
+    std::vector<Scalar> satisfied;
+  };
+
+  template <class Engine>
+  void draw(Engine& engine, Eigen::Index size, batch& b) {
+    const Eigen::Index n = joints_.rows();
+    std::uniform_int_distribution<Eigen::Index> pick(0, joints_.cols() - 1);
+    std::uniform_int_distribution<std::size_t> step(0, schedule_->steps() - 1);
+    x0_.resize(n, size);
+    b.t.resize(static_cast<std::size_t>(size));
+    for (Eigen::Index j = 0; j < size; ++j) {
+      x0_.col(j) = joints_.col(pick(engine));
+      b.t[static_cast<std::size_t>(j)] = step(engine);
+    }
+    eps_.resize(n, size);
+    noise_.fill(engine, eps_);
+    q_sample<Scalar>(*schedule_, x0_, eps_, b.t, b.noisy);
+    b.target.resize(n, size);
+    b.satisfied.resize(static_cast<std::size_t>(size));
+    for (Eigen::Index j = 0; j < size; ++j) {
+      std::span<const Scalar> x(b.noisy.col(j).data(), static_cast<std::size_t>(n));
+      (void)target_->target(x, std::span<Scalar>(b.target.col(j).data(), static_cast<std::size_t>(n)));
+      b.satisfied[static_cast<std::size_t>(j)] = target_->satisfied(x) ? Scalar(1) : Scalar(0);
+    }
+  }
+
+ private:
+  matrix joints_, z_;
+  satisfaction<Scalar>* target_;
+  const noise_schedule* schedule_;
+  matrix x0_, eps_;
+  nn::normal_generator<Scalar> noise_;
+};
+
+template <class Scalar, class Engine>
+train_report train(regressor<Scalar>& r, regressor_data<Scalar>& data, const train_options& o,
+                   Engine& engine, regressor_loss_weights w = {}) {
+  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  typename regressor_data<Scalar>::batch b;
+  nn::mlp_tape<Scalar> tape;
+  matrix d;
+  const nn::mlp<Scalar>& net = r.network().mlp();
+  return detail::run_training(r.network().mlp(), o, [&](auto& grad) {
+    data.draw(engine, static_cast<Eigen::Index>(o.batch), b);
+    const matrix& out = net.forward(tape, r.network().input(b.noisy, data.embedding(), b.t));
+    const Scalar loss = regressor_loss<Scalar>(out, b.target, b.satisfied, d, w);
+    net.backward(tape, d, grad);
+    return loss;
+  });
+}
+
+}  // namespace ltldiff::diffusion
