@@ -21,7 +21,6 @@ ltldiff_add_tests(ltlf_tests
   ltlf/dfa.cpp ltlf/monitor.cpp)
 
 ltldiff_add_tests(spec_tests spec/spec.cpp ltlf/lint.cpp spec/extract.cpp spec/generate.cpp spec/replay_model.cpp)
-ltldiff_add_tests(nn_io_tests nn/safetensors.cpp)
 if(LTLDIFF_HAVE_HTTP)
   ltldiff_add_tests(spec_http_tests spec/chat_model.cpp)
   target_link_libraries(spec_http_tests PRIVATE ltldiff::http)
@@ -29,10 +28,11 @@ endif()
 
 ltldiff_add_tests(nn_tests
   nn/instantiations.cpp nn/activation.cpp nn/mlp.cpp nn/optimizer.cpp nn/time_embedding.cpp
-  nn/random.cpp)
+  nn/random.cpp nn/safetensors.cpp nn/mlp_io.cpp)
 ltldiff_add_tests(diffusion_tests diffusion/instantiations.cpp diffusion/schedule.cpp
   diffusion/reverse_plan.cpp diffusion/network.cpp diffusion/predicates.cpp diffusion/satisfaction.cpp
-  diffusion/regressor.cpp diffusion/denoiser.cpp)
+  diffusion/regressor.cpp diffusion/denoiser.cpp diffusion/ltlmag.cpp)
+target_include_directories(diffusion_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 add_subdirectory(cli)
 

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <exception>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -93,6 +94,65 @@ class dimension_error : public error {
   std::size_t needed_;
   std::size_t available_;
 };
+
+// A malformed tensor file (safetensors), or a stored tensor that is not what the caller asked
+// for. `source()` names the file ("<memory>" for a buffer); `byte()` is the 0-based file offset
+// of the offending place, or `format_error::npos` when the error has none (a shape check on a
+// tensor already read, a duplicate add()); `tensor()` names the tensor, "" when the error
+// concerns the file as a whole. what() reads "source: byte N: tensor 'name': reason", without
+// "byte N: " when there is no byte and without "tensor 'name': " when there is no tensor;
+// control bytes in it are shown as \xNN, so a name holding a NUL or a newline cannot cut or
+// garble the message (source() and tensor() keep the exact text).
+class format_error : public error {
+ public:
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+  [[nodiscard]] static format_error create(std::string_view source, std::size_t byte,
+                                           std::string_view tensor, std::string_view reason);
+  // The same, for an error tied to no byte of a file.
+  [[nodiscard]] static format_error create(std::string_view source, std::string_view tensor,
+                                           std::string_view reason) {
+    return create(source, npos, tensor, reason);
+  }
+  [[nodiscard]] const std::string& source() const noexcept { return names_->source; }
+  [[nodiscard]] std::size_t byte() const noexcept { return byte_; }
+  [[nodiscard]] const std::string& tensor() const noexcept { return names_->tensor; }
+
+ private:
+  // Shared, so that copying the exception cannot throw.
+  struct names {
+    std::string source;
+    std::string tensor;
+  };
+  format_error(const std::string& message, std::size_t byte, std::shared_ptr<const names> n)
+      : error(message), byte_(byte), names_(std::move(n)) {}
+  std::size_t byte_;
+  std::shared_ptr<const names> names_;
+};
+
+inline format_error format_error::create(std::string_view source, std::size_t byte,
+                                         std::string_view tensor, std::string_view reason) {
+  std::string m;
+  const auto append = [&m](std::string_view s) {
+    constexpr char hex[] = "0123456789ABCDEF";
+    for (const char ch : s) {
+      const auto c = static_cast<unsigned char>(ch);
+      if (c >= 0x20 && c != 0x7F) m += ch;
+      else m += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    }
+  };
+  append(source);
+  m += ": ";
+  if (byte != npos) m += "byte " + std::to_string(byte) + ": ";
+  if (!tensor.empty()) {
+    m += "tensor '";
+    append(tensor);
+    m += "': ";
+  }
+  append(reason);
+  return format_error(
+      m, byte, std::make_shared<const names>(names{std::string(source), std::string(tensor)}));
+}
 
 inline parse_error parse_error::create(std::string_view input, std::size_t byte,
                                        std::string_view reason) {

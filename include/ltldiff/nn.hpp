@@ -4,6 +4,8 @@
 
 #include "ltldiff/nn/activation.hpp"
 #include "ltldiff/nn/mlp.hpp"
+#include "ltldiff/nn/mlp_io.hpp"
 #include "ltldiff/nn/optimizer.hpp"
 #include "ltldiff/nn/random.hpp"
+#include "ltldiff/nn/safetensors.hpp"
 #include "ltldiff/nn/time_embedding.hpp"

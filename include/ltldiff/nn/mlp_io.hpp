@@ -1,0 +1,102 @@
+// ltldiff/nn/mlp_io.hpp — an MLP's weights in safetensors, under PyTorch nn.Linear names so
+// weights move both ways (docs/nn.md lists them): PREFIX + "layers.L.weight" [out, in],
+// "layers.L.bias" [out], and with FiLM "layers.L.film.weight" [2·out, film_dim],
+// "layers.L.film.bias" [2·out]. The architecture goes in the metadata.
+#pragma once
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "ltldiff/error.hpp"
+#include "ltldiff/nn/activation.hpp"
+#include "ltldiff/nn/mlp.hpp"
+#include "ltldiff/nn/safetensors.hpp"
+
+namespace ltldiff::nn {
+
+// Adds the network's tensors (and its architecture, as PREFIX + "widths", "activation",
+// "film_dim" metadata) to `st`.
+template <class Scalar>
+void put(safetensors& st, const mlp<Scalar>& net, const std::string& prefix = "") {
+  std::string widths;
+  for (std::size_t w : net.config().widths) {
+    if (!widths.empty()) widths.push_back(',');
+    widths.append(std::to_string(w));
+  }
+  st.metadata()[prefix + "widths"] = widths;
+  st.metadata()[prefix + "activation"] = std::string(to_string(net.config().hidden));
+  st.metadata()[prefix + "film_dim"] = std::to_string(net.config().film_dim);
+  for (std::size_t l = 0; l < net.layers(); ++l) {
+    const std::string at = prefix + "layers." + std::to_string(l) + ".";
+    st.put_matrix(at + "weight", net.weight(l));
+    st.put_vector(at + "bias", net.bias(l));
+    if (net.film(l)) {
+      st.put_matrix(at + "film.weight", net.film_weight(l));
+      st.put_vector(at + "film.bias", net.film_bias(l));
+    }
+  }
+}
+
+// Reads the architecture from the metadata under `prefix`.
+[[nodiscard]] inline mlp_config read_mlp_config(const safetensors& st, const std::string& prefix = "") {
+  auto field = [&](const std::string& key) -> const std::string& {
+    const auto it = st.metadata().find(prefix + key);
+    if (it == st.metadata().end())
+      throw error(st.source() + ": no metadata '" + prefix + key + "' (not an ltldiff MLP?)");
+    return it->second;
+  };
+  mlp_config c;
+  std::stringstream widths(field("widths"));
+  for (std::string w; std::getline(widths, w, ',');) {
+    std::size_t used = 0;
+    unsigned long v = 0;
+    try {
+      v = std::stoul(w, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != w.size() || used == 0)
+      throw error(st.source() + ": metadata '" + prefix + "widths' has a bad entry '" + w + "'");
+    c.widths.push_back(v);
+  }
+  c.hidden = parse_activation(field("activation"));
+  const std::string& film = field("film_dim");
+  if (film.empty() || film.find_first_not_of("0123456789") != std::string::npos)
+    throw error(st.source() + ": metadata '" + prefix + "film_dim' is not a count: '" + film + "'");
+  c.film_dim = std::stoul(film);
+  return c;
+}
+
+// Overwrites the network's parameters from `st`; every tensor's presence, dtype and shape is
+// checked against the network (a mismatch names the tensor).
+template <class Scalar>
+void get(const safetensors& st, mlp<Scalar>& net, const std::string& prefix = "") {
+  for (std::size_t l = 0; l < net.layers(); ++l) {
+    const std::string at = prefix + "layers." + std::to_string(l) + ".";
+    net.weight(l) = st.get_matrix<Scalar>(at + "weight", net.weight(l).rows(), net.weight(l).cols());
+    net.bias(l) = st.get_vector<Scalar>(at + "bias", net.bias(l).size());
+    if (net.film(l)) {
+      net.film_weight(l) = st.get_matrix<Scalar>(at + "film.weight", net.film_weight(l).rows(),
+                                                 net.film_weight(l).cols());
+      net.film_bias(l) = st.get_vector<Scalar>(at + "film.bias", net.film_bias(l).size());
+    }
+  }
+}
+
+template <class Scalar>
+void save(const mlp<Scalar>& net, const std::filesystem::path& file) {
+  safetensors st(file.string());
+  put(st, net);
+  write_safetensors(file, st);
+}
+
+template <class Scalar = float>
+[[nodiscard]] mlp<Scalar> load_mlp(const std::filesystem::path& file) {
+  const safetensors st = read_safetensors(file);
+  mlp<Scalar> net(read_mlp_config(st));
+  get(st, net);
+  return net;
+}
+
+}  // namespace ltldiff::nn
