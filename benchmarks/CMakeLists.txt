@@ -1,8 +1,17 @@
 find_package(benchmark REQUIRED)
 
-foreach(name eval robustness dfa)
+# Benchmarks measure this machine: by default they are compiled for its instruction set
+# (AVX2/AVX-512 where present), as a user's release build of their own program would be.
+option(LTLDIFF_BENCH_NATIVE "Compile the benchmarks with -march=native" ON)
+
+foreach(name eval robustness dfa ref_ddpm)
   add_executable(bench_${name} ${name}.cpp)
   target_link_libraries(bench_${name} PRIVATE ltldiff::ltldiff benchmark::benchmark ltldiff_strict)
   target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(bench_${name} PRIVATE LTLDIFF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
+if(LTLDIFF_BENCH_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # GCC 12's own AVX-512 intrinsics (_mm512_undefined_*) trip -W(maybe-)uninitialized.
+  target_compile_options(bench_ref_ddpm PRIVATE -march=native
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-uninitialized>)
+endif()

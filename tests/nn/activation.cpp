@@ -66,3 +66,16 @@ TEST_CASE("activation names round-trip and unknown names are rejected", "[nn][ac
   CHECK_THROWS_WITH(parse_activation("gelu"),
                     "unknown activation 'gelu' (expected identity, relu, silu, mish or tanh)");
 }
+
+TEST_CASE("activations give the same values on blocks as on whole arrays", "[nn][activation]") {
+  const activation f = GENERATE(activation::silu, activation::mish, activation::tanh);
+  Eigen::MatrixXf whole = Eigen::MatrixXf::Zero(70, 3);  // 210 entries: chunks and a remainder
+  for (Eigen::Index i = 0; i < whole.size(); ++i) whole.data()[i] = -9.0f + 0.09f * float(i);
+  Eigen::MatrixXf blocky = Eigen::MatrixXf::Zero(72, 3);
+  blocky.middleRows(1, 70) = whole;
+  apply_activation(f, whole);
+  auto block = blocky.middleRows(1, 70);
+  apply_activation(f, block);
+  CHECK((blocky.middleRows(1, 70) - whole).cwiseAbs().maxCoeff() < 1e-6f);
+  CHECK(blocky.row(0).isZero());
+}

@@ -2,7 +2,9 @@
 // whole Eigen arrays (one exp per element at most; no per-element branches).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -48,9 +50,26 @@ void apply_activation(activation f, Eigen::DenseBase<Derived>& a) {
     case activation::mish: {
       // tanh(softplus(x)) = n / (n + 2) with n = e^x (e^x + 2): one exp, no log or tanh.
       // For x > clamp the ratio is 1 to working precision and mish(x) = x.
-      auto e = x.min(clamp).exp();
-      auto n = e * (e + S(2));
-      x = x * n / (n + S(2));
+      if constexpr (std::is_base_of_v<Eigen::PlainObjectBase<Derived>, Derived>) {
+        // Contiguous storage: chunks with e^x held in a register-sized buffer, so exp runs
+        // once per element (an expression template would re-evaluate it at each use).
+        constexpr Eigen::Index chunk = 64;
+        S* p = a.derived().data();
+        const Eigen::Index size = a.size();
+        Eigen::Array<S, chunk, 1> buf;
+        for (Eigen::Index i = 0; i < size; i += chunk) {
+          const Eigen::Index m = std::min(chunk, size - i);
+          Eigen::Map<Eigen::Array<S, Eigen::Dynamic, 1>> v(p + i, m);
+          auto n = buf.head(m);
+          n = v.min(clamp).exp();
+          n = n * (n + S(2));
+          v = v * n / (n + S(2));
+        }
+      } else {
+        auto e = x.min(clamp).exp();
+        auto n = e * (e + S(2));
+        x = x * n / (n + S(2));
+      }
       return;
     }
     case activation::tanh: x = x.tanh(); return;
