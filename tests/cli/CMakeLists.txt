@@ -4,3 +4,11 @@ if(TARGET ltldiff_cli)
   add_test(NAME demo COMMAND ltldiff_demo)
   set_tests_properties(demo PROPERTIES PASS_REGULAR_EXPRESSION "satisfied.*violated")
 endif()
+# Registered here, not in examples/: that directory is added before enable_testing(). A short
+# run that checks the program goes end to end, not the rates.
+if(TARGET ltldiff_two_agent)
+  add_test(NAME two_agent_example COMMAND ltldiff_two_agent --steps 300 --samples 50
+           --svg ${CMAKE_CURRENT_BINARY_DIR}/two_agent_test.svg)
+  set_tests_properties(two_agent_example PROPERTIES
+    PASS_REGULAR_EXPRESSION "guided \\(LTLMAG, xi [0-9.]+\\): satisfaction [0-9.]+")
+endif()
