@@ -29,12 +29,15 @@ namespace dif = ltldiff::diffusion;
 namespace ltlf = ltldiff::ltlf;
 
 constexpr const char* usage =
-    "usage: ltldiff_two_agent [--seed N] [--steps N] [--samples N] [--xi X] [--svg FILE]\n";
+    "usage: ltldiff_two_agent [--seed N] [--steps N] [--samples N] [--xi X] [--clip C] [--svg FILE]\n"
+    "  --clip C  clip each step's implied clean trajectory to [-C, C] (0: off; default 1.5,\n"
+    "            the demonstrations lie in [-1, 1]^2)\n";
 
 struct options {
   std::uint64_t seed = 2025;
   std::size_t steps = 2000, samples = 200;
   double xi = 0.3;
+  double clip = 1.5;
   std::string svg = "two_agent_guidance.svg";
 };
 
@@ -58,6 +61,8 @@ template <class T>
       ok = parse_number(value, o.samples) && o.samples > 0;
     else if (flag == "--xi")
       ok = parse_number(value, o.xi) && std::isfinite(o.xi) && o.xi >= 0;
+    else if (flag == "--clip")
+      ok = parse_number(value, o.clip) && std::isfinite(o.clip) && o.clip >= 0;
     else if (flag == "--svg") {
       o.svg = value;
       ok = !value.empty();
@@ -183,6 +188,7 @@ int main(int argc, char** argv) {
   dif::ltlmag_sampler<toy::trajectory, 2> base(policies, nullptr, dif::ddpm_plan(schedule));
   dif::ltlmag_sampler<toy::trajectory, 2> guided(policies, &g, dif::ddpm_plan(schedule),
                                                  {.xi = o.xi});
+  base.clip_sample() = guided.clip_sample() = o.clip;
   // Both samplers draw the same noise, so the difference between them is the guidance alone.
   std::mt19937_64 a = rng, b = rng;
   const Eigen::MatrixXf none(0, 2);

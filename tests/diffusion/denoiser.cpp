@@ -97,7 +97,7 @@ TEST_CASE("denoiser training rejects data of the wrong shape", "[diffusion][deno
   CHECK_THROWS_WITH(train(net, s, denoiser_dataset<float>{Eigen::MatrixXf::Zero(3, 4), Eigen::MatrixXf::Zero(1, 4)}, {}, rng),
                     "denoiser training: trajectories have 3 rows, expected 2");
   CHECK_THROWS_WITH(train(net, s, denoiser_dataset<float>{Eigen::MatrixXf::Zero(2, 4), Eigen::MatrixXf::Zero(2, 4)}, {}, rng),
-                    "denoiser training: conditions are 2×4, expected 1×4");
+                    "denoiser training: conditions are 2×4, expected 1×4 or 1×1");
   CHECK_THROWS_WITH(train(net, s, denoiser_dataset<float>{Eigen::MatrixXf::Zero(2, 0), Eigen::MatrixXf::Zero(1, 0)}, {}, rng),
                     "denoiser training: the dataset is empty");
 }

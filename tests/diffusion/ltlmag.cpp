@@ -78,5 +78,26 @@ TEST_CASE("regressor guidance raises the satisfaction rate of a two-agent orderi
   const double strong = m.rate(guided.sample(c, 1000, m.z, none));
   INFO("xi 0.3: " << strong);
   CHECK(strong > unguided + 0.1);
-  WARN("unguided " << unguided << ", xi 0.1 " << with_g << ", xi 0.3 " << strong);
+}
+
+TEST_CASE("clipping the implied clean trajectory keeps samples in range and guidance effective",
+          "[diffusion][ltlmag][statistical]") {
+  toy_models& m = models();
+  const Eigen::MatrixXf none(0, 2);
+  std::array<const denoiser<float>*, 2> pi{&m.pi[0], &m.pi[1]};
+  ltlmag_sampler<toy::trajectory, 2> base(pi, nullptr, ddpm_plan(m.schedule));
+  ltlmag_sampler<toy::trajectory, 2> guided(pi, &m.g, ddpm_plan(m.schedule), {0.3, 2.0, 0.1});
+  base.clip_sample() = guided.clip_sample() = 1.5;  // the demonstrations lie in [−1, 1]²
+  std::mt19937_64 a(7), b(7);
+  const Eigen::MatrixXf u = base.sample(a, 1000, m.z, none);
+  const Eigen::MatrixXf& g = guided.sample(b, 1000, m.z, none);
+  const double unguided = m.rate(u), with_g = m.rate(g);
+  INFO("training seed 2025, sampling seed 7, clip 1.5: unguided " << unguided << ", guided "
+       << with_g << ", largest coordinates " << u.cwiseAbs().maxCoeff() << " and "
+       << g.cwiseAbs().maxCoeff());
+  CHECK(u.cwiseAbs().maxCoeff() <= 1.5f);
+  CHECK(g.cwiseAbs().maxCoeff() < 1.6f);  // guidance moves the last step by at most 0.03
+  CHECK(unguided == Approx(m.rate(m.demos)).margin(0.1));
+  CHECK(with_g > unguided + 0.15);
+  WARN("clip 1.5: unguided " << unguided << ", guided (xi 0.3) " << with_g);
 }

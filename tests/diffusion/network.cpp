@@ -29,6 +29,9 @@ TEST_CASE("the factored sampling path equals the plain forward pass", "[diffusio
     CHECK((net.forward_prepared(ws, x, 1) - net.forward(x, c, t)).cwiseAbs().maxCoeff() < 1e-5f);
     CHECK_THROWS_WITH(net.forward_prepared(ws, matrix::Zero(6, 2), 1),
                       "conditioned network: prepared for 4 samples, given 2");
+    CHECK_THROWS_WITH(net.forward_prepared(ws, x, 3), "conditioned network: step 3 of 3 prepared");
+    CHECK_THROWS_WITH(net.prepare(ws, matrix::Zero(3, 0), steps),
+                      "conditioned network: conditioning is 3×0, expected 3 rows and at least one column");
   }
 }
 

@@ -169,6 +169,8 @@ TEST_CASE("parameter blocks are 64-byte aligned in the flat vector", "[nn][mlp]"
   CHECK(net.film(0));
   CHECK(net.film(1));
   CHECK_FALSE(net.film(2));
+  CHECK(net.film_weight(2).size() == 0);  // the output layer has no FiLM map
+  CHECK(net.film_bias(2).size() == 0);
 }
 
 TEST_CASE("wrong shapes are rejected with the sizes named", "[nn][mlp]") {

@@ -46,7 +46,12 @@ TEST_CASE("loading into the wrong architecture names the tensor", "[nn][mlp_io]"
                     "<memory>: tensor 'layers.0.weight': has shape [4, 3], expected [5, 3]");
   mlp<double> wide(mlp_config{{3, 4, 2}, activation::relu, 0});
   CHECK_THROWS_WITH(get(st, wide), "<memory>: tensor 'layers.0.weight': has dtype F32, expected F64");
-  st.metadata()["widths"] = "3,x";
-  CHECK_THROWS_WITH(read_mlp_config(st), "<memory>: metadata 'widths' has a bad entry 'x'");
+  for (const char* bad : {"3,x", "3,-1", "3,+4", "3, 4", "3,", "3,99999999999999999999"}) {
+    st.metadata()["widths"] = bad;
+    CHECK_THROWS_WITH(read_mlp_config(st), Catch::Contains("<memory>: metadata 'widths' has a bad entry '"));
+  }
+  st.metadata()["widths"] = "3,4,2";
+  st.metadata()["film_dim"] = "";
+  CHECK_THROWS_WITH(read_mlp_config(st), "<memory>: metadata 'film_dim' has a bad entry ''");
   CHECK_THROWS_WITH(read_mlp_config(safetensors{}), "<memory>: no metadata 'widths' (not an ltldiff MLP?)");
 }

@@ -3,8 +3,10 @@
 // of the paper's Base and LTLDoG-R methods.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <random>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -106,7 +108,8 @@ train_report train(denoiser<Scalar>& d, const noise_schedule& s, const denoiser_
     throw dimension_error("denoiser training: conditions are " +
                               std::to_string(data.conditions.rows()) + "×" +
                               std::to_string(data.conditions.cols()) + ", expected " +
-                              std::to_string(nc) + "×" + std::to_string(M),
+                              std::to_string(nc) + "×" + std::to_string(M) + " or " +
+                              std::to_string(nc) + "×1",
                           static_cast<std::size_t>(nc),
                           static_cast<std::size_t>(data.conditions.rows()));
   const auto B = static_cast<Eigen::Index>(o.batch);

@@ -6,8 +6,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -77,9 +80,12 @@ class ltlmag_sampler {
                                   " numbers, the trajectory type has " +
                                   std::to_string(traits::size),
                               traits::size, pi_[n]->config().trajectory_size);
-      if (pi_[n]->conditioned() != pi_[0]->conditioned())
-        throw error("ltlmag: agents 0 and " + std::to_string(n) +
-                    " disagree on conditioning on the formula");
+      if (pi_[n]->conditioned() != pi_[0]->conditioned() ||
+          pi_[n]->config().embedding_size != pi_[0]->config().embedding_size ||
+          pi_[n]->config().observation_size != pi_[0]->config().observation_size)
+        throw error(std::string("ltlmag: agents 0 and ")
+                        .append(std::to_string(n))
+                        .append(" disagree on their conditioning (embedding or observation size)"));
     }
     if (g_ != nullptr && g_->config().joint_size != joint_size())
       throw dimension_error("ltlmag: the regressor reads " +
@@ -92,6 +98,11 @@ class ltlmag_sampler {
   [[nodiscard]] std::size_t joint_size() const noexcept { return pi_.size() * traits::size; }
   [[nodiscard]] const reverse_plan& plan() const noexcept { return plan_; }
   [[nodiscard]] guidance_schedule& guidance() noexcept { return xi_; }
+  // > 0: clip the clean trajectory each step implies, x̂₀ = (x − sqrt(1 − ᾱ) ε̂) / sqrt(ᾱ), to
+  // [−c, c] and use the noise consistent with it (diffusers' clip_sample). For data known to
+  // lie in a box; it keeps a poor ε̂ at the noisiest steps from throwing samples far out.
+  // 0 (the default): no clipping.
+  [[nodiscard]] double& clip_sample() noexcept { return clip_; }
   [[nodiscard]] method kind() const noexcept {
     const bool c = pi_[0]->conditioned();
     if (g_ == nullptr) return c ? method::ltldiff_unguided : method::base;
@@ -113,7 +124,12 @@ class ltlmag_sampler {
       for (std::size_t n = 0; n < pi_.size(); ++n) {
         auto xn = x_.middleRows(static_cast<Eigen::Index>(n) * size, size);
         const matrix& eps = pi_[n]->network().forward_prepared(ws_[n], xn, k);
-        xn = scalar(s.c_x) * xn + scalar(s.c_eps) * eps;
+        if (clip_ > 0) {
+          clipped(s, xn, eps);
+          xn = scalar(s.c_x) * xn + scalar(s.c_eps) * eps_;
+        } else {
+          xn = scalar(s.c_x) * xn + scalar(s.c_eps) * eps;
+        }
       }
       if (s.sigma > 0) {
         noise_.fill(engine, z_);
@@ -146,6 +162,14 @@ class ltlmag_sampler {
   }
 
  private:
+  // eps_ ← the noise that makes x̂₀ = clamp((x − sqrt(1 − ᾱ) ε̂) / sqrt(ᾱ), ±clip).
+  template <class X>
+  void clipped(const reverse_step& s, const X& x, const matrix& eps) {
+    const auto a = scalar(std::sqrt(s.alpha_bar)), b = scalar(std::sqrt(1 - s.alpha_bar));
+    const auto c = scalar(clip_);
+    eps_ = (x.array() - a * ((x.array() - b * eps.array()) / a).min(c).max(-c)) / b;
+  }
+
   void prepare(Eigen::Index batch, const Eigen::Ref<const matrix>& z,
                const Eigen::Ref<const matrix>& obs) {
     if (batch <= 0) throw error("ltlmag: the batch must have at least one sample");
@@ -173,9 +197,10 @@ class ltlmag_sampler {
   const regressor<scalar>* g_;
   reverse_plan plan_;
   guidance_schedule xi_;
+  double clip_ = 0;
   std::vector<typename conditioned_network<scalar>::workspace> ws_;
   typename conditioned_network<scalar>::workspace g_ws_;
-  matrix x_, z_;
+  matrix x_, z_, eps_;
   nn::normal_generator<scalar> noise_;
 };
 

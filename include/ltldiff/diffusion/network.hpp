@@ -91,8 +91,9 @@ class conditioned_network {
     const auto nc = static_cast<Eigen::Index>(config_.condition_size);
     const auto nt = static_cast<Eigen::Index>(config_.time_size);
     if (c.rows() != nc || c.cols() == 0)
-      throw dimension_error("conditioned network: conditioning has " + std::to_string(c.rows()) +
-                                " rows, expected " + std::to_string(nc),
+      throw dimension_error("conditioned network: conditioning is " + std::to_string(c.rows()) +
+                                "×" + std::to_string(c.cols()) + ", expected " +
+                                std::to_string(nc) + " rows and at least one column",
                             config_.condition_size, static_cast<std::size_t>(c.rows()));
     const auto w = net_.weight(0);
     if (nc > 0) ws.condition.noalias() = w.middleCols(nx, nc) * c;
@@ -106,10 +107,10 @@ class conditioned_network {
   const matrix& forward_prepared(workspace& ws, const Eigen::Ref<const matrix>& x,
                                  std::size_t k) const {
     const Eigen::Index B = x.cols();
-    if (x.rows() != static_cast<Eigen::Index>(config_.input_size))
-      throw dimension_error("conditioned network: input has " + std::to_string(x.rows()) +
-                                " rows, expected " + std::to_string(config_.input_size),
-                            config_.input_size, static_cast<std::size_t>(x.rows()));
+    check_input(x.rows());
+    if (static_cast<Eigen::Index>(k) >= ws.time.cols())
+      throw error("conditioned network: step " + std::to_string(k) + " of " +
+                  std::to_string(ws.time.cols()) + " prepared");
     if (ws.condition.cols() != 1 && ws.condition.cols() != B)
       throw dimension_error("conditioned network: prepared for " +
                                 std::to_string(ws.condition.cols()) + " samples, given " +
@@ -137,13 +138,16 @@ class conditioned_network {
                   " is not even and positive");
     return c;
   }
+  void check_input(Eigen::Index rows) const {
+    if (rows != static_cast<Eigen::Index>(config_.input_size))
+      throw dimension_error("conditioned network: input has " + std::to_string(rows) +
+                                " rows, expected " + std::to_string(config_.input_size),
+                            config_.input_size, static_cast<std::size_t>(rows));
+  }
   void check(const Eigen::Ref<const matrix>& x, const Eigen::Ref<const matrix>& c,
              std::size_t steps) const {
     const Eigen::Index B = x.cols();
-    if (x.rows() != static_cast<Eigen::Index>(config_.input_size))
-      throw dimension_error("conditioned network: input has " + std::to_string(x.rows()) +
-                                " rows, expected " + std::to_string(config_.input_size),
-                            config_.input_size, static_cast<std::size_t>(x.rows()));
+    check_input(x.rows());
     if (c.rows() != static_cast<Eigen::Index>(config_.condition_size) ||
         (config_.condition_size > 0 && c.cols() != 1 && c.cols() != B))
       throw dimension_error("conditioned network: conditioning is " + std::to_string(c.rows()) +

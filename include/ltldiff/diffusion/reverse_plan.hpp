@@ -19,6 +19,7 @@ struct reverse_step {
   double c_x;      // coefficient of the current sample
   double c_eps;    // coefficient of the predicted noise
   double sigma;    // standard deviation of the fresh noise (0: deterministic)
+  double alpha_bar;  // ᾱ_t, for samplers that clip the implied x̂₀
 };
 
 enum class ddpm_variance : std::uint8_t {
@@ -46,7 +47,7 @@ struct reverse_plan {
     const double a = s.alpha(t), ab = s.alpha_bar(t), b = s.beta(t);
     const double var = v == ddpm_variance::beta ? b : b * (1 - s.alpha_bar_before(t)) / (1 - ab);
     p.steps.push_back({t, 1 / std::sqrt(a), -b / (std::sqrt(a) * std::sqrt(1 - ab)),
-                       t == 0 ? 0.0 : std::sqrt(var)});
+                       t == 0 ? 0.0 : std::sqrt(var), ab});
   }
   return p;
 }
@@ -54,8 +55,9 @@ struct reverse_plan {
 // Which steps a few-step sampler visits.
 enum class spacing : std::uint8_t {
   // t_k = ⌊k T / count⌋: t = 0 is always visited (the DDIM paper's choice). The default:
-  // under the squared-cosine schedule the last β is clipped to 0.999, ᾱ_{T−1} ≈ 2e-7, and
-  // x̂₀ = (x − sqrt(1 − ᾱ) ε̂) / sqrt(ᾱ) at t = T − 1 multiplies the model's error by ~2000.
+  // under the squared-cosine schedule the last β is clipped to 0.999, so ᾱ_{T−1} is tiny
+  // (2.4e-7 at T = 100), and x̂₀ = (x − sqrt(1 − ᾱ) ε̂) / sqrt(ᾱ) at t = T − 1 multiplies the
+  // model's error by 1 / sqrt(ᾱ_{T−1}) (about 2000 at T = 100).
   leading,
   // t_k = ⌈(k + 1) T / count⌉ − 1: the noisiest step T − 1 is always visited; for schedules
   // whose ᾱ_{T−1} is not tiny.
@@ -83,7 +85,7 @@ enum class spacing : std::uint8_t {
     const double c_x = std::sqrt(prev / ab);
     const double c_eps = std::sqrt(std::max(0.0, 1 - prev - sigma * sigma)) -
                          std::sqrt(prev) * std::sqrt(1 - ab) / std::sqrt(ab);
-    p.steps.push_back({t, c_x, c_eps, sigma});
+    p.steps.push_back({t, c_x, c_eps, sigma, ab});
   }
   return p;
 }

@@ -26,8 +26,9 @@ template <class Atom>
   };
   const auto describe = [&](const detail::token& t) -> std::string {
     if (t.kind == tok::end) return "end of input";
-    if (t.kind == tok::atom) return "proposition '" + t.name + "'";
-    return "'" + std::string(text.substr(t.begin, t.end - t.begin)) + "'";
+    // append, not operator+: GCC 12 -O3 reports a false -Wrestrict on "lit" + std::string.
+    if (t.kind == tok::atom) return std::string("proposition '").append(t.name).append("'");
+    return std::string("'").append(text.substr(t.begin, t.end - t.begin)).append("'");
   };
   const auto apply = [&](const detail::token& t) {
     if (t.kind == tok::unary) {

@@ -1,5 +1,6 @@
 // ltldiff/nn/activation.hpp — element-wise activations and their derivatives, vectorised over
-// whole Eigen arrays (one exp per element at most; no per-element branches).
+// whole Eigen arrays with no per-element branches; Mish, the sampler's activation, runs one
+// exp per element on plain matrices.
 #pragma once
 
 #include <algorithm>

@@ -57,7 +57,9 @@ class mlp_tape {
 
 // Invariant: parameters() holds, for each layer l in order, W_l (out × in, column-major), b_l,
 // and with FiLM F_l (2·out × film_dim, column-major), f_l; each block starts at a multiple of
-// 16 scalars (64 bytes for float) so every weight matrix is aligned for vector loads.
+// 16 scalars from the start of the vector, so with Eigen's own alignment of the vector (64 bytes
+// under AVX-512, EIGEN_MAX_ALIGN_BYTES) every float weight matrix starts on a cache line.
+// film_weight(l) and film_bias(l) are empty for a layer without FiLM.
 template <class Scalar>
 class mlp {
  public:
@@ -178,9 +180,10 @@ class mlp {
   }
   const matrix& forward_preactivated(mlp_workspace<Scalar>& ws,
                                      const Eigen::Ref<const matrix>* c = nullptr) const {
-    if (c == nullptr) require_film(false);
     const std::size_t L = blocks_.size();
     const Eigen::Index B = ws.out[0].cols();
+    if (c == nullptr) require_film(false);
+    else check_cond(c->rows(), c->cols(), B);
     for (std::size_t l = 0; l + 1 < L; ++l) {
       apply_activation(config_.hidden, ws.out[l]);
       if (film(l)) {
@@ -267,9 +270,11 @@ class mlp {
 
   [[nodiscard]] Eigen::Index rows_of(std::size_t l, std::size_t block::*field) const noexcept {
     const block& b = blocks_[l];
+    if (field != &block::w && field != &block::b && !film(l)) return 0;
     return static_cast<Eigen::Index>(field == &block::w || field == &block::b ? b.out : 2 * b.out);
   }
   [[nodiscard]] Eigen::Index cols_of(std::size_t l, std::size_t block::*field) const noexcept {
+    if (field != &block::w && field != &block::b && !film(l)) return 0;
     return static_cast<Eigen::Index>(field == &block::w ? blocks_[l].in : config_.film_dim);
   }
   template <class P>
@@ -349,7 +354,8 @@ class mlp {
       const double fan_out = static_cast<double>(blocks_[l].out);
       const double scale = l + 1 == blocks_.size() ? static_cast<double>(output_scale) : 1.0;
       auto w = weight(l);
-      // Column by column in storage order, so the draw sequence is fixed by the shapes alone.
+      // Column by column in storage order, so the draw sequence is fixed by the shapes alone
+      // (the values by the standard library's distributions: the same bits within one).
       if (init == init_scheme::he) {
         std::normal_distribution<double> d(0.0, std::sqrt(2.0 / fan_in));
         for (Eigen::Index i = 0; i < w.size(); ++i) w.data()[i] = Scalar(scale * d(engine));

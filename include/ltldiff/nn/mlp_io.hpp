@@ -4,9 +4,12 @@
 // "layers.L.film.bias" [2·out]. The architecture goes in the metadata.
 #pragma once
 
+#include <algorithm>
+#include <charconv>
 #include <filesystem>
-#include <sstream>
 #include <string>
+#include <string_view>
+#include <system_error>
 
 #include "ltldiff/error.hpp"
 #include "ltldiff/nn/activation.hpp"
@@ -46,25 +49,25 @@ void put(safetensors& st, const mlp<Scalar>& net, const std::string& prefix = ""
       throw error(st.source() + ": no metadata '" + prefix + key + "' (not an ltldiff MLP?)");
     return it->second;
   };
+  // Decimal digits only, below 2^31: a width that could overflow the size arithmetic is refused.
+  auto count = [&](std::string_view text, const char* key) {
+    std::size_t v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || v >= (1u << 31))
+      throw error(st.source() + ": metadata '" + prefix + key + "' has a bad entry '" +
+                  std::string(text) + "'");
+    return v;
+  };
   mlp_config c;
-  std::stringstream widths(field("widths"));
-  for (std::string w; std::getline(widths, w, ',');) {
-    std::size_t used = 0;
-    unsigned long v = 0;
-    try {
-      v = std::stoul(w, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != w.size() || used == 0)
-      throw error(st.source() + ": metadata '" + prefix + "widths' has a bad entry '" + w + "'");
-    c.widths.push_back(v);
+  const std::string_view widths = field("widths");
+  for (std::size_t at = 0;;) {
+    const std::size_t comma = std::min(widths.find(',', at), widths.size());
+    c.widths.push_back(count(widths.substr(at, comma - at), "widths"));
+    if (comma == widths.size()) break;
+    at = comma + 1;
   }
   c.hidden = parse_activation(field("activation"));
-  const std::string& film = field("film_dim");
-  if (film.empty() || film.find_first_not_of("0123456789") != std::string::npos)
-    throw error(st.source() + ": metadata '" + prefix + "film_dim' is not a count: '" + film + "'");
-  c.film_dim = std::stoul(film);
+  c.film_dim = count(field("film_dim"), "film_dim");
   return c;
 }
 

@@ -65,21 +65,22 @@ class normal_generator {
   }
 
  private:
-  // Uniforms strictly inside (0, 1): (k + 1/2) / 2^bits, so ln u1 is finite.
+  // Uniforms strictly inside (0, 1): (k + 1/2) / 2^bits with k < 2^bits and bits one less than
+  // the mantissa, so k + 1/2 is exact, the largest value is 1 − 2^−(bits+1) and ln u1 is finite.
   template <class Engine>
   void draw_uniforms(Engine& engine, Eigen::Index h) {
     if constexpr (std::is_same_v<Scalar, float>) {
-      constexpr float scale = 1.0f / 16777216.0f;  // 2^-24: two 24-bit uniforms per 64 bits
+      constexpr float scale = 1.0f / 8388608.0f;  // 2^-23: two 23-bit uniforms per 64 bits
       for (Eigen::Index i = 0; i < h; ++i) {
         const std::uint64_t w = detail::bits64(engine);
-        u1_[i] = (static_cast<float>(w >> 40) + 0.5f) * scale;
-        u2_[i] = (static_cast<float>((w >> 16) & 0xFFFFFFu) + 0.5f) * scale;
+        u1_[i] = (static_cast<float>(w >> 41) + 0.5f) * scale;
+        u2_[i] = (static_cast<float>((w >> 18) & 0x7FFFFFu) + 0.5f) * scale;
       }
     } else {
-      constexpr double scale = 1.0 / 9007199254740992.0;  // 2^-53
+      constexpr double scale = 1.0 / 4503599627370496.0;  // 2^-52
       for (Eigen::Index i = 0; i < h; ++i) {
-        u1_[i] = Scalar((static_cast<double>(detail::bits64(engine) >> 11) + 0.5) * scale);
-        u2_[i] = Scalar((static_cast<double>(detail::bits64(engine) >> 11) + 0.5) * scale);
+        u1_[i] = Scalar((static_cast<double>(detail::bits64(engine) >> 12) + 0.5) * scale);
+        u2_[i] = Scalar((static_cast<double>(detail::bits64(engine) >> 12) + 0.5) * scale);
       }
     }
   }

@@ -1,6 +1,7 @@
-// ltldiff/nn/time_embedding.hpp — sinusoidal embedding of a diffusion step (Vaswani et al.;
-// Ho et al. 2020): e(t) = [sin(t ω_0), …, sin(t ω_{h−1}), cos(t ω_0), …, cos(t ω_{h−1})],
-// ω_k = 10000^(−k / h), h = dim / 2.
+// ltldiff/nn/time_embedding.hpp — sinusoidal embedding of a diffusion step, the Transformer's
+// positional encoding (Vaswani et al.) in [sin ‖ cos] order:
+// e(t) = [sin(t ω_0), …, sin(t ω_{h−1}), cos(t ω_0), …, cos(t ω_{h−1})], ω_k = 10000^(−k / h),
+// h = dim / 2. (Ho et al.'s code uses the exponent k / (h − 1); diffusers' default is k / h.)
 #pragma once
 
 #include <cmath>

@@ -2,6 +2,7 @@
 // let the caller draw a batch and back-propagate, clip, step Adam, update the EMA, report.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <cstdio>
@@ -32,6 +33,7 @@ train_report run_training(nn::mlp<Scalar>& net, const train_options& o, BatchLos
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return s > 0 ? double(done) / s : 0.0;
   };
+  std::size_t logged = 0;
   for (std::size_t step = 1; step <= o.steps; ++step) {
     grad.setZero();
     const double loss = double(batch_loss(grad));
@@ -40,10 +42,11 @@ train_report run_training(nn::mlp<Scalar>& net, const train_options& o, BatchLos
     opt.step(net.parameters(), grad);
     if (o.ema_decay > 0) avg.update(net.parameters());
     if (o.log != nullptr && o.log_every > 0 && (step % o.log_every == 0 || step == o.steps)) {
+      // Mean loss since the previous line.
+      const std::size_t n = step - logged;
       double mean = 0;
-      const std::size_t n = std::min(o.log_every, report.losses.size());
-      for (std::size_t i = report.losses.size() - n; i < report.losses.size(); ++i)
-        mean += report.losses[i];
+      for (std::size_t i = logged; i < step; ++i) mean += report.losses[i];
+      logged = step;
       char line[128];
       std::snprintf(line, sizeof line, "step %zu/%zu  loss %.5f  %.1f steps/s\n", step, o.steps,
                     mean / double(n), rate(step));
