@@ -134,6 +134,10 @@ TEST_CASE("the sampler runs any agent count and unpacks joint samples", "[diffus
   ltlmag_sampler<small> unguided({&pi[0], &pi[1], &pi[2]}, nullptr, ddpm_plan(s));
   CHECK(unguided.kind() == method::ltldiff_unguided);
   CHECK(to_string(method::ltldog_r) == "LTLDoG-R");
+  CHECK_THROWS_WITH((ltlmag_sampler<small, 2>::unpack(x, 3)),
+                    "ltlmag: cannot unpack 18 rows as 3 agents of 6 numbers");
+  CHECK_THROWS_WITH(ltlmag_sampler<small>::unpack(x, 2),
+                    "ltlmag: cannot unpack 18 rows as 2 agents of 6 numbers");
 }
 
 TEST_CASE("the sampler rejects inconsistent parts with the reason", "[diffusion][ltlmag]") {

@@ -151,6 +151,12 @@ class ltlmag_sampler {
   // Columns of a joint matrix as joint trajectories.
   [[nodiscard]] static std::vector<joint_trajectory<Traj, N>> unpack(
       const Eigen::Ref<const matrix>& joint, std::size_t agents) {
+    if ((N != dynamic && agents != N) ||
+        joint.rows() != static_cast<Eigen::Index>(agents) * size)
+      throw dimension_error("ltlmag: cannot unpack " + std::to_string(joint.rows()) +
+                                " rows as " + std::to_string(agents) + " agents of " +
+                                std::to_string(size) + " numbers",
+                            agents * traits::size, static_cast<std::size_t>(joint.rows()));
     std::vector<joint_trajectory<Traj, N>> out(static_cast<std::size_t>(joint.cols()));
     for (Eigen::Index j = 0; j < joint.cols(); ++j) {
       auto& o = out[static_cast<std::size_t>(j)];
