@@ -31,7 +31,7 @@ ltldiff_add_tests(nn_tests
   nn/random.cpp nn/safetensors.cpp nn/mlp_io.cpp)
 ltldiff_add_tests(diffusion_tests diffusion/instantiations.cpp diffusion/schedule.cpp
   diffusion/reverse_plan.cpp diffusion/network.cpp diffusion/predicates.cpp diffusion/satisfaction.cpp
-  diffusion/regressor.cpp diffusion/denoiser.cpp diffusion/ltlmag.cpp)
+  diffusion/regressor.cpp diffusion/denoiser.cpp diffusion/ltlmag.cpp diffusion/io.cpp)
 target_include_directories(diffusion_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 add_subdirectory(cli)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "ltldiff/diffusion/denoiser.hpp"
+#include "ltldiff/diffusion/io.hpp"
 #include "ltldiff/diffusion/ltlmag.hpp"
 #include "ltldiff/diffusion/network.hpp"
 #include "ltldiff/diffusion/predicates.hpp"

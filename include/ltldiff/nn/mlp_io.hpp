@@ -5,14 +5,13 @@
 #pragma once
 
 #include <algorithm>
-#include <charconv>
 #include <filesystem>
 #include <string>
 #include <string_view>
-#include <system_error>
 
 #include "ltldiff/error.hpp"
 #include "ltldiff/nn/activation.hpp"
+#include "ltldiff/nn/detail/metadata.hpp"
 #include "ltldiff/nn/mlp.hpp"
 #include "ltldiff/nn/safetensors.hpp"
 
@@ -43,31 +42,17 @@ void put(safetensors& st, const mlp<Scalar>& net, const std::string& prefix = ""
 
 // Reads the architecture from the metadata under `prefix`.
 [[nodiscard]] inline mlp_config read_mlp_config(const safetensors& st, const std::string& prefix = "") {
-  auto field = [&](const std::string& key) -> const std::string& {
-    const auto it = st.metadata().find(prefix + key);
-    if (it == st.metadata().end())
-      throw error(st.source() + ": no metadata '" + prefix + key + "' (not an ltldiff MLP?)");
-    return it->second;
-  };
-  // Decimal digits only, below 2^31: a width that could overflow the size arithmetic is refused.
-  auto count = [&](std::string_view text, const char* key) {
-    std::size_t v = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || v >= (1u << 31))
-      throw error(st.source() + ": metadata '" + prefix + key + "' has a bad entry '" +
-                  std::string(text) + "'");
-    return v;
-  };
   mlp_config c;
-  const std::string_view widths = field("widths");
+  const std::string_view widths = detail::metadata_field(st, prefix + "widths", "MLP");
   for (std::size_t at = 0;;) {
     const std::size_t comma = std::min(widths.find(',', at), widths.size());
-    c.widths.push_back(count(widths.substr(at, comma - at), "widths"));
+    c.widths.push_back(detail::metadata_count(st, prefix + "widths", widths.substr(at, comma - at)));
     if (comma == widths.size()) break;
     at = comma + 1;
   }
-  c.hidden = parse_activation(field("activation"));
-  c.film_dim = count(field("film_dim"), "film_dim");
+  c.hidden = parse_activation(detail::metadata_field(st, prefix + "activation", "MLP"));
+  c.film_dim = detail::metadata_count(st, prefix + "film_dim",
+                                      detail::metadata_field(st, prefix + "film_dim", "MLP"));
   return c;
 }
 
