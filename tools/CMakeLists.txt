@@ -1,5 +1,5 @@
 add_executable(ltldiff_cli ltldiff/main.cpp ltldiff/args.cpp ltldiff/ltlf_commands.cpp
-  ltldiff/spec_commands.cpp ltldiff/automaton_commands.cpp)
+  ltldiff/spec_commands.cpp ltldiff/automaton_commands.cpp ltldiff/model_commands.cpp)
 set_target_properties(ltldiff_cli PROPERTIES OUTPUT_NAME ltldiff)
 target_link_libraries(ltldiff_cli PRIVATE ltldiff::ltldiff ltldiff_strict)
 if(LTLDIFF_HAVE_HTTP)

@@ -144,6 +144,16 @@ expect check-help 0 '' '' -- bash -c "\"$bin\" check --help | grep -q 'Exit stat
 expect unknown-command 2 '' "ltldiff: unknown command 'frob'" -- "$bin" frob
 expect version 0 'ltldiff 0.1.0' '' -- "$bin" --version
 
+# tensors: a weight file written byte by byte (perl is in every Debian base system).
+header='{"__metadata__":{"widths":"2,1"},"w":{"dtype":"F64","shape":[1,2],"data_offsets":[0,16]}}'
+perl -e 'print pack("Q<", length $ARGV[0]), $ARGV[0], "\0" x 16' "$header" >"$tmp/w.safetensors"
+expect tensors 0 $'metadata widths = 2,1\nw F64 [1, 2]\n1 tensors, 16 bytes of data' '' -- \
+  "$bin" tensors "$tmp/w.safetensors"
+head -c 40 "$tmp/w.safetensors" >"$tmp/cut.safetensors"
+expect tensors-truncated 2 '' "cut.safetensors: byte 0: truncated: header says 89 bytes, file has 32 after the 8-byte length" -- \
+  "$bin" tensors "$tmp/cut.safetensors"
+expect tensors-missing 2 '' "$tmp/none.safetensors" -- "$bin" tensors "$tmp/none.safetensors"
+
 if ((failures)); then
   echo "$failures CLI check(s) failed"
   exit 1

@@ -23,6 +23,7 @@ int run_dfa(args&);
 int run_equiv(args&);
 int run_monitor(args&);
 int run_lint(args&);
+int run_tensors(args&);
 
 inline constexpr command commands[] = {
     {"parse", "print a formula in normal form",
@@ -102,6 +103,14 @@ inline constexpr command commands[] = {
      "and vacuous subformula occurrences.\n"
      "Exit status: 0 usable, 1 unsatisfiable or valid, 2 error.\n",
      run_lint},
+    {"tensors", "list the tensors and metadata of a safetensors weight file",
+     "usage: ltldiff tensors FILE.safetensors\n"
+     "\n"
+     "Prints each metadata entry ('metadata KEY = VALUE'), then each tensor as\n"
+     "'NAME DTYPE [SHAPE]' in name order, then the totals. The whole file is checked\n"
+     "(docs/safetensors.md); a malformed one is reported with the byte and tensor.\n"
+     "Exit status: 0 listed, 2 error.\n",
+     run_tensors},
     {"generate", "an LTLf specification from a task description, by a language model",
      "usage: ltldiff generate --task-file T.txt (--endpoint URL --model NAME | --replay FILE)\n"
      "                        [-k 10] [--out spec.json] [--record FILE]\n"
