@@ -15,7 +15,9 @@
 #include <random>
 #include <vector>
 
+#if defined(__SSE__)
 #include <xmmintrin.h>
+#endif
 
 #include "ltldiff/diffusion.hpp"
 #include "ratio_reporter.hpp"
@@ -145,6 +147,8 @@ void print_ratios(const ltldiff::bench::ratio_reporter& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__SSE__)
   _mm_setcsr(_mm_getcsr() | 0x8040);  // FTZ | DAZ: see the header comment
+#endif
   return ltldiff::bench::run_with_ratios(argc, argv, print_ratios);
 }

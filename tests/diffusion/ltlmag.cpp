@@ -161,4 +161,6 @@ TEST_CASE("the sampler rejects inconsistent parts with the reason", "[diffusion]
                     "ltlmag: the batch must have at least one sample");
   CHECK_THROWS_WITH(ok.sample(rng, 1, Eigen::MatrixXd::Zero(3, 1), Eigen::MatrixXd::Zero(1, 2)),
                     Catch::Contains("denoiser: embedding has 3 rows"));
+  CHECK_THROWS_WITH(ok.sample(rng, 1, Eigen::MatrixXd::Zero(4, 0), Eigen::MatrixXd::Zero(1, 2)),
+                    Catch::Contains("denoiser: embedding has 0 columns, expected 1"));
 }

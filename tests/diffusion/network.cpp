@@ -30,6 +30,10 @@ TEST_CASE("the factored sampling path equals the plain forward pass", "[diffusio
     CHECK_THROWS_WITH(net.forward_prepared(ws, matrix::Zero(6, 2), 1),
                       "conditioned network: prepared for 4 samples, given 2");
     CHECK_THROWS_WITH(net.forward_prepared(ws, x, 3), "conditioned network: step 3 of 3 prepared");
+    std::mt19937 r2(6);
+    const conditioned_network<float> other({6, 3, 8, 6, {16}, ltldiff::nn::activation::mish}, r2);
+    CHECK_THROWS_WITH(other.forward_prepared(ws, x, 0),
+                      "conditioned network: the workspace was not prepared by this network");
     CHECK_THROWS_WITH(net.prepare(ws, matrix::Zero(3, 0), steps),
                       "conditioned network: conditioning is 3×0, expected 3 rows and at least one column");
   }

@@ -46,6 +46,9 @@ TEST_CASE("the ball predicate is the signed distance to the sphere", "[diffusion
   x[11] = 2.0;
   CHECK(p.value(x, 2, 0, nullptr) == Approx(-1.5));
   check_gradient(p, x, 2);
+  CHECK_THROWS_WITH(p.value(std::vector<double>(10, 0.0), 0, 0, nullptr),
+                    "predicate 'near': given 10 numbers at step 0, made for 12 numbers and 3 steps");
+  CHECK_THROWS_WITH(p.value(x, 3, 0, nullptr), Catch::Contains("at step 3, made for"));
   CHECK_THROWS_WITH(ball<double>("far", two_agents, 2, {0.0, 0.0}, 1.0),
                     "predicate 'far': agent 2 of 2");
   CHECK_THROWS_WITH(ball<double>("far", two_agents, 0, {0.0, 0.0}, 1.0, 1),

@@ -59,6 +59,8 @@ TEST_CASE("the regressor loss stays finite for extreme logits", "[diffusion][reg
   CHECK(grad.allFinite());
   CHECK_THROWS_WITH(regressor_loss<double>(matrix::Zero(4, 2), target, sat, grad),
                     "regressor loss: output is 4×2, target 2×2, 2 labels");
+  CHECK_THROWS_WITH(regressor_loss<double>(matrix::Zero(3, 0), matrix::Zero(2, 0), {}, grad),
+                    "regressor loss: empty batch");
 }
 
 TEST_CASE("regressor training data carries normalised targets and exact labels",
@@ -83,4 +85,5 @@ TEST_CASE("regressor training data carries normalised targets and exact labels",
   }
   CHECK(labelled > 5);
   CHECK(labelled < 64);
+  CHECK_THROWS_WITH(data.draw(a, 0, x), "regressor data: a batch needs at least one sample");
 }

@@ -74,4 +74,8 @@ TEST_CASE("the exact verdict agrees with evaluating the predicates' sign trace",
   }
   CHECK(yes > 20);  // both verdicts occur
   CHECK(yes < 380);
+  std::vector<predicate<double>> twice = regions();
+  twice.push_back(twice.front());
+  CHECK_THROWS_WITH(satisfaction<double>(s, f, twice, layout2),
+                    "satisfaction: two predicates are named 'a'");
 }

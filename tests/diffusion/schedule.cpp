@@ -38,6 +38,8 @@ TEST_CASE("bad schedules are rejected", "[diffusion][schedule]") {
   CHECK_THROWS_WITH(noise_schedule::linear(0), "noise schedule: needs at least one step");
   CHECK_THROWS_WITH(noise_schedule::from_betas({0.1, 1.5}),
                     "noise schedule: beta_1 = 1.500000 is not in (0, 1)");
+  CHECK_THROWS_WITH(noise_schedule::from_betas(std::vector<double>(2000, 0.5)),
+                    Catch::Contains("noise schedule: alpha_bar underflows to 0 at step"));
 }
 
 TEST_CASE("q_sample gives x_t the mean and variance of q(x_t | x_0)", "[diffusion][schedule]") {

@@ -194,3 +194,24 @@ TEST_CASE("wrong shapes are rejected with the sizes named", "[nn][mlp]") {
   CHECK_THROWS_WITH(net.backward(tape, Eigen::MatrixXf::Zero(2, 3), g),
                     "mlp backward: output gradient is 2×3, expected 2×2");
 }
+
+TEST_CASE("misused workspaces, tapes and layer indices are errors, not undefined behaviour",
+          "[nn][mlp]") {
+  std::mt19937 rng(1);
+  const mlp<float> net({{4, 8, 2}, activation::relu, 0}, rng);
+  const mlp<float> other({{3, 5, 2}, activation::relu, 0}, rng);
+  mlp_workspace<float> ws;
+  CHECK_THROWS_WITH(net.forward_preactivated(ws),
+                    "mlp: the workspace holds no first-layer pre-activation of this network "
+                    "(call first_preactivation first)");
+  (void)other.first_preactivation(ws, 2);
+  CHECK_THROWS_WITH(net.forward_preactivated(ws), Catch::Contains("holds no first-layer"));
+  mlp_tape<float> tape;
+  (void)other.forward(tape, Eigen::MatrixXf::Zero(3, 2));
+  Eigen::VectorXf g;
+  CHECK_THROWS_WITH(net.backward(tape, Eigen::MatrixXf::Zero(2, 2), g),
+                    "mlp backward: the tape was not recorded by this network");
+  CHECK_THROWS_WITH(net.weight(2), "mlp: layer 2 of 2");
+  CHECK_THROWS_WITH(mlp<float>(mlp_config{{1u << 21, 1u << 20, 2}, activation::relu, 0}),
+                    "mlp: more than 2^40 parameters");
+}

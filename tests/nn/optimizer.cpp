@@ -49,6 +49,7 @@ TEST_CASE("gradient clipping bounds the norm and keeps the direction", "[nn][opt
   CHECK(clip_grad_norm(g, 1.0) == Approx(5.0));
   CHECK(g.norm() == Approx(1.0));
   CHECK(g[0] / g[1] == Approx(0.75));
+  CHECK_THROWS_WITH(clip_grad_norm(g, 0.0), "clip_grad_norm: max_norm must be > 0");
   vector small = vector::Constant(2, 0.1);
   (void)clip_grad_norm(small, 1.0);
   CHECK(small[0] == 0.1);

@@ -60,6 +60,16 @@ class denoiser {
                             config_.embedding_size + config_.observation_size,
                             static_cast<std::size_t>(z.rows() + obs.rows()));
     const Eigen::Index cols = std::max<Eigen::Index>({z.cols(), obs.cols(), 1});
+    // Each part present has one column for all samples or one per sample.
+    auto check_cols = [&](const Eigen::Ref<const matrix>& part, const char* what) {
+      if (part.rows() > 0 && part.cols() != 1 && part.cols() != cols)
+        throw dimension_error("denoiser: " + std::string(what) + " has " +
+                                  std::to_string(part.cols()) + " columns, expected 1 or " +
+                                  std::to_string(cols),
+                              static_cast<std::size_t>(cols), static_cast<std::size_t>(part.cols()));
+    };
+    check_cols(z, "embedding");
+    check_cols(obs, "observation");
     matrix c(ne + no, cols);
     for (Eigen::Index j = 0; j < cols; ++j) {
       if (ne > 0) c.col(j).head(ne) = z.col(z.cols() == 1 ? 0 : j);

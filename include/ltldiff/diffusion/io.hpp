@@ -48,6 +48,17 @@ inline void check_widths(const nn::safetensors& st, const std::string& prefix, c
                 "' sizes do not add up to its MLP's input and output widths");
 }
 
+// Builds the model only after the file is known to hold all of its tensors.
+template <class Model, class Scalar>
+[[nodiscard]] Model load(const nn::safetensors& st, const std::string& prefix, const char* kind,
+                         const auto& config, const nn::mlp_config& m) {
+  check_widths(st, prefix, kind, config.network(), m);
+  nn::check_tensors<Scalar>(st, m, prefix);
+  Model model(config);
+  nn::get(st, model.network().mlp(), prefix);
+  return model;
+}
+
 }  // namespace detail
 
 template <class Scalar>
@@ -82,10 +93,7 @@ template <class Scalar = float>
   c.time_size = detail::size_of(st, prefix + "time_size");
   c.hidden.assign(m.widths.begin() + 1, m.widths.end() - 1);
   c.act = m.hidden;
-  detail::check_widths(st, prefix, "denoiser", c.network(), m);
-  denoiser<Scalar> d(c);
-  nn::get(st, d.network().mlp(), prefix);
-  return d;
+  return detail::load<denoiser<Scalar>, Scalar>(st, prefix, "denoiser", c, m);
 }
 
 template <class Scalar = float>
@@ -98,10 +106,7 @@ template <class Scalar = float>
   c.predict_satisfaction = detail::size_of(st, prefix + "predict_satisfaction") != 0;
   c.hidden.assign(m.widths.begin() + 1, m.widths.end() - 1);
   c.act = m.hidden;
-  detail::check_widths(st, prefix, "regressor", c.network(), m);
-  regressor<Scalar> r(c);
-  nn::get(st, r.network().mlp(), prefix);
-  return r;
+  return detail::load<regressor<Scalar>, Scalar>(st, prefix, "regressor", c, m);
 }
 
 }  // namespace ltldiff::diffusion

@@ -123,13 +123,9 @@ class ltlmag_sampler {
       const matrix* g = g_ != nullptr ? &g_->network().forward_prepared(g_ws_, x_, k) : nullptr;
       for (std::size_t n = 0; n < pi_.size(); ++n) {
         auto xn = x_.middleRows(static_cast<Eigen::Index>(n) * size, size);
-        const matrix& eps = pi_[n]->network().forward_prepared(ws_[n], xn, k);
-        if (clip_ > 0) {
-          clipped(s, xn, eps);
-          xn = scalar(s.c_x) * xn + scalar(s.c_eps) * eps_;
-        } else {
-          xn = scalar(s.c_x) * xn + scalar(s.c_eps) * eps;
-        }
+        const matrix& raw = pi_[n]->network().forward_prepared(ws_[n], xn, k);
+        const matrix& eps = clip_ > 0 ? clipped(s, xn, raw) : raw;
+        xn = scalar(s.c_x) * xn + scalar(s.c_eps) * eps;
       }
       if (s.sigma > 0) {
         noise_.fill(engine, z_);
@@ -170,10 +166,11 @@ class ltlmag_sampler {
  private:
   // eps_ ← the noise that makes x̂₀ = clamp((x − sqrt(1 − ᾱ) ε̂) / sqrt(ᾱ), ±clip).
   template <class X>
-  void clipped(const reverse_step& s, const X& x, const matrix& eps) {
+  const matrix& clipped(const reverse_step& s, const X& x, const matrix& eps) {
     const auto a = scalar(std::sqrt(s.alpha_bar)), b = scalar(std::sqrt(1 - s.alpha_bar));
     const auto c = scalar(clip_);
     eps_ = (x.array() - a * ((x.array() - b * eps.array()) / a).min(c).max(-c)) / b;
+    return eps_;
   }
 
   void prepare(Eigen::Index batch, const Eigen::Ref<const matrix>& z,

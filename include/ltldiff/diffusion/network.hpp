@@ -108,6 +108,8 @@ class conditioned_network {
                                  std::size_t k) const {
     const Eigen::Index B = x.cols();
     check_input(x.rows());
+    if (ws.time.rows() != net_.weight(0).rows() || ws.condition.rows() != net_.weight(0).rows())
+      throw error("conditioned network: the workspace was not prepared by this network");
     if (static_cast<Eigen::Index>(k) >= ws.time.cols())
       throw error("conditioned network: step " + std::to_string(k) + " of " +
                   std::to_string(ws.time.cols()) + " prepared");

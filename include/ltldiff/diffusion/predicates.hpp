@@ -40,6 +40,17 @@ inline void check_region(const joint_layout& l, std::size_t agent, std::size_t f
                           first + k, l.dim);
 }
 
+// The joint trajectory a predicate is given must have the layout it was made for.
+inline void check_joint(const joint_layout& l, std::size_t size, std::size_t step,
+                        const std::string& name) {
+  if (size != l.size() || step >= l.horizon)
+    throw dimension_error("predicate '" + name + "': given " + std::to_string(size) +
+                              " numbers at step " + std::to_string(step) + ", made for " +
+                              std::to_string(l.size()) + " numbers and " +
+                              std::to_string(l.horizon) + " steps",
+                          l.size(), size);
+}
+
 }  // namespace detail
 
 // radius − ‖p − center‖, p the agent's coordinates first … first + k − 1 (k = center.size()).
@@ -49,6 +60,7 @@ template <class Scalar>
                                      std::size_t first = 0) {
   detail::check_region(l, agent, first, center.size(), name);
   return {name, [=](std::span<const Scalar> x, std::size_t h, Scalar seed, Scalar* grad) {
+            detail::check_joint(l, x.size(), h, name);
             Scalar sq = 0;
             for (std::size_t i = 0; i < center.size(); ++i) {
               const Scalar d = x[l.index(agent, h, first + i)] - center[i];
@@ -79,6 +91,7 @@ template <class Scalar>
       throw error("predicate '" + name + "': empty box in coordinate " + std::to_string(i));
   detail::check_region(l, agent, first, lo.size(), name);
   return {name, [=](std::span<const Scalar> x, std::size_t h, Scalar seed, Scalar* grad) {
+            detail::check_joint(l, x.size(), h, name);
             Scalar outside = 0, inside = std::numeric_limits<Scalar>::infinity();
             std::size_t nearest = 0;
             Scalar nearest_sign = 0;

@@ -75,6 +75,7 @@ Scalar regressor_loss(const Eigen::Ref<const Eigen::Matrix<Scalar, -1, -1>>& out
                       std::span<const Scalar> satisfied, Eigen::Matrix<Scalar, -1, -1>& d,
                       regressor_loss_weights w = {}) {
   const Eigen::Index n = target.rows(), B = target.cols();
+  if (B == 0) throw error("regressor loss: empty batch");
   const bool logit = out.rows() == n + 1;
   if (out.cols() != B || (out.rows() != n && !logit) ||
       (logit && satisfied.size() != static_cast<std::size_t>(B)))
@@ -126,6 +127,9 @@ class regressor_data {
                             target.layout().size(), static_cast<std::size_t>(joints_.rows()));
   }
 
+  // The schedule and target are held by pointer: a temporary would dangle.
+  regressor_data(matrix, matrix, satisfaction<Scalar>&, const noise_schedule&&) = delete;
+
   [[nodiscard]] const matrix& embedding() const noexcept { return z_; }
 
   struct batch {
@@ -136,6 +140,7 @@ class regressor_data {
 
   template <class Engine>
   void draw(Engine& engine, Eigen::Index size, batch& b) {
+    if (size <= 0) throw error("regressor data: a batch needs at least one sample");
     const Eigen::Index n = joints_.rows();
     std::uniform_int_distribution<Eigen::Index> pick(0, joints_.cols() - 1);
     std::uniform_int_distribution<std::size_t> step(0, schedule_->steps() - 1);

@@ -27,7 +27,8 @@ enum class ddpm_variance : std::uint8_t {
   posterior,  // σ_t² = β̃_t = β_t (1 − ᾱ_{t−1}) / (1 − ᾱ_t), the true posterior's
 };
 
-// Invariant: steps run from the noisiest (first) to t = 0 (last), t strictly decreasing.
+// Invariant: steps run from the noisiest (first) to the last, t strictly decreasing; the last
+// step produces the clean sample (ᾱ after it is 1) — at t = 0 except for trailing DDIM.
 struct reverse_plan {
   std::vector<reverse_step> steps;
   [[nodiscard]] std::size_t size() const noexcept { return steps.size(); }
@@ -72,7 +73,8 @@ enum class spacing : std::uint8_t {
   if (count == 0 || count > T)
     throw error("ddim: " + std::to_string(count) + " steps requested, the schedule has " +
                 std::to_string(T));
-  if (!(eta >= 0)) throw error("ddim: eta must be >= 0");
+  // η > 1 would need sqrt(1 − ᾱ_prev − σ²) of a negative number.
+  if (!(eta >= 0 && eta <= 1)) throw error("ddim: eta must be in [0, 1]");
   std::vector<std::size_t> ts;
   for (std::size_t k = 0; k < count; ++k)
     ts.push_back(at == spacing::trailing ? ((k + 1) * T + count - 1) / count - 1 : k * T / count);

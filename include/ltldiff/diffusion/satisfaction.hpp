@@ -3,6 +3,7 @@
 // whole joint trajectory (the regressor's target g*), and the exact verdict.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -34,7 +35,11 @@ class satisfaction {
                satisfaction_options<Scalar> options = {})
       : smooth_(store, f), exact_(store, f), predicates_(std::move(predicates)),
         layout_(layout), options_(options) {
-    for (const auto& p : predicates_) names_.push_back(p.name);
+    for (const auto& p : predicates_) {
+      if (std::find(names_.begin(), names_.end(), p.name) != names_.end())
+        throw error("satisfaction: two predicates are named '" + p.name + "'");
+      names_.push_back(p.name);
+    }
   }
 
   [[nodiscard]] const joint_layout& layout() const noexcept { return layout_; }

@@ -48,6 +48,9 @@ class noise_schedule {
         throw error("noise schedule: beta_" + std::to_string(t) + " = " +
                     std::to_string(betas[t]) + " is not in (0, 1)");
       prod *= 1 - betas[t];
+      // ᾱ must stay a positive number: the samplers divide by sqrt(ᾱ).
+      if (!(prod > 1e-300))
+        throw error("noise schedule: alpha_bar underflows to 0 at step " + std::to_string(t));
       n.alpha_bar_.push_back(prod);
     }
     n.beta_ = std::move(betas);

@@ -77,6 +77,11 @@ void apply_activation(activation f, Eigen::DenseBase<Derived>& a) {
   }
 }
 
+template <class Derived>
+void apply_activation(activation f, Eigen::DenseBase<Derived>&& a) {
+  apply_activation(f, a);  // blocks and maps passed as temporaries
+}
+
 // d = d ⊙ act'(a): turns ∂L/∂h into ∂L/∂a given the pre-activation a.
 template <class DerivedA, class DerivedD>
 void activation_backward(activation f, const Eigen::DenseBase<DerivedA>& pre,

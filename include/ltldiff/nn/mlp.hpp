@@ -85,16 +85,25 @@ class mlp {
     for (std::size_t i = 0; i < config_.widths.size(); ++i)
       if (config_.widths[i] == 0)
         throw dimension_error("mlp: width " + std::to_string(i) + " is 0", 1, 0);
+    // Sizes are multiplied in double first: a layout past 2^40 scalars (4 TB of float) is an
+    // error, never a wrapped size_t.
     std::size_t at = 0;
+    auto reserve = [&](std::size_t rows, std::size_t cols) {
+      if (double(at) + double(rows) * double(cols) > double(std::size_t(1) << 40))
+        throw dimension_error("mlp: more than 2^40 parameters", std::size_t(1) << 40, at);
+      const std::size_t start = at;
+      at = align(at + rows * cols);
+      return start;
+    };
     for (std::size_t l = 0; l + 1 < config_.widths.size(); ++l) {
       block b;
       b.in = config_.widths[l];
       b.out = config_.widths[l + 1];
-      b.w = at, at = align(at + b.in * b.out);
-      b.b = at, at = align(at + b.out);
+      b.w = reserve(b.out, b.in);
+      b.b = reserve(b.out, 1);
       if (film(l)) {
-        b.f = at, at = align(at + 2 * b.out * config_.film_dim);
-        b.fb = at, at = align(at + 2 * b.out);
+        b.f = reserve(2 * b.out, config_.film_dim);
+        b.fb = reserve(2 * b.out, 1);
       }
       blocks_.push_back(b);
     }
@@ -167,7 +176,7 @@ class mlp {
     check_input(x.rows(), x.cols());
     check_cond(c.rows(), c.cols(), x.cols());
     first_layer(ws, x);
-    return forward_preactivated(ws, &c);
+    return run_preactivated(ws, &c);
   }
 
   // The first layer's pre-activation buffer (widths[1] × B), for callers that compute
@@ -178,12 +187,24 @@ class mlp {
     ws.out[0].resize(static_cast<Eigen::Index>(blocks_[0].out), batch);
     return ws.out[0];
   }
+  const matrix& forward_preactivated(mlp_workspace<Scalar>& ws) const {
+    require_film(false);
+    return run_preactivated(ws, nullptr);
+  }
   const matrix& forward_preactivated(mlp_workspace<Scalar>& ws,
-                                     const Eigen::Ref<const matrix>* c = nullptr) const {
+                                     const Eigen::Ref<const matrix>& c) const {
+    return run_preactivated(ws, &c);
+  }
+
+ private:
+  const matrix& run_preactivated(mlp_workspace<Scalar>& ws, const Eigen::Ref<const matrix>* c) const {
     const std::size_t L = blocks_.size();
+    if (ws.out.size() != L || ws.out[0].rows() != static_cast<Eigen::Index>(blocks_[0].out) ||
+        ws.out[0].cols() == 0)
+      throw error("mlp: the workspace holds no first-layer pre-activation of this network "
+                  "(call first_preactivation first)");
     const Eigen::Index B = ws.out[0].cols();
-    if (c == nullptr) require_film(false);
-    else check_cond(c->rows(), c->cols(), B);
+    if (c != nullptr) check_cond(c->rows(), c->cols(), B);
     for (std::size_t l = 0; l + 1 < L; ++l) {
       apply_activation(config_.hidden, ws.out[l]);
       if (film(l)) {
@@ -201,6 +222,7 @@ class mlp {
     return ws.out[L - 1];
   }
 
+ public:
   // ---- training ----
 
   // Forward pass that records what backward() needs. Returns the outputs.
@@ -223,6 +245,8 @@ class mlp {
   void backward(const mlp_tape<Scalar>& tape, const Eigen::Ref<const matrix>& dy, vector& grad,
                 matrix* dx = nullptr, matrix* dc = nullptr) const {
     const std::size_t L = blocks_.size();
+    if (tape.pre.size() != L || tape.input.rows() != static_cast<Eigen::Index>(input_size()))
+      throw error("mlp backward: the tape was not recorded by this network");
     if (dy.rows() != static_cast<Eigen::Index>(output_size()) ||
         dy.cols() != tape.input.cols())
       throw dimension_error("mlp backward: output gradient is " + shape(dy.rows(), dy.cols()) +
@@ -277,13 +301,18 @@ class mlp {
     if (field != &block::w && field != &block::b && !film(l)) return 0;
     return static_cast<Eigen::Index>(field == &block::w ? blocks_[l].in : config_.film_dim);
   }
+  [[noreturn]] void bad_layer(std::size_t l) const {
+    throw error("mlp: layer " + std::to_string(l) + " of " + std::to_string(blocks_.size()));
+  }
   template <class P>
   [[nodiscard]] auto mat(P* base, std::size_t l, std::size_t block::*field) const {
+    if (l >= blocks_.size()) bad_layer(l);
     using map = std::conditional_t<std::is_const_v<P>, const_matrix_map, matrix_map>;
     return map(base + blocks_[l].*field, rows_of(l, field), cols_of(l, field));
   }
   template <class P>
   [[nodiscard]] auto vec(P* base, std::size_t l, std::size_t block::*field) const {
+    if (l >= blocks_.size()) bad_layer(l);
     using map = std::conditional_t<std::is_const_v<P>, const_vector_map, vector_map>;
     return map(base + blocks_[l].*field, rows_of(l, field));
   }

@@ -56,10 +56,39 @@ void put(safetensors& st, const mlp<Scalar>& net, const std::string& prefix = ""
   return c;
 }
 
+// Checks that `st` holds every tensor an MLP of this architecture needs, with its dtype and
+// shape — before a network is allocated, so a file cannot make a loader allocate more than the
+// tensors it holds.
+template <class Scalar>
+void check_tensors(const safetensors& st, const mlp_config& c, const std::string& prefix = "") {
+  const std::size_t L = c.widths.size() - 1;
+  for (std::size_t l = 0; l < L; ++l) {
+    const std::string at = prefix + "layers." + std::to_string(l) + ".";
+    const auto in = std::int64_t(c.widths[l]), out = std::int64_t(c.widths[l + 1]);
+    const std::int64_t w[] = {out, in}, b[] = {out};
+    (void)st.require(at + "weight", detail::dtype_of<Scalar>, w);
+    (void)st.require(at + "bias", detail::dtype_of<Scalar>, b);
+    if (c.film_dim > 0 && l + 1 < L) {
+      const std::int64_t f[] = {2 * out, std::int64_t(c.film_dim)}, fb[] = {2 * out};
+      (void)st.require(at + "film.weight", detail::dtype_of<Scalar>, f);
+      (void)st.require(at + "film.bias", detail::dtype_of<Scalar>, fb);
+    }
+  }
+}
+
 // Overwrites the network's parameters from `st`; every tensor's presence, dtype and shape is
-// checked against the network (a mismatch names the tensor).
+// checked against the network (a mismatch names the tensor), and so is the architecture in
+// the metadata where the file has one (an MLP saved with another activation is refused).
 template <class Scalar>
 void get(const safetensors& st, mlp<Scalar>& net, const std::string& prefix = "") {
+  if (st.metadata().contains(prefix + "widths")) {
+    const mlp_config stored = read_mlp_config(st, prefix);
+    const mlp_config& c = net.config();
+    if (stored.widths != c.widths || stored.hidden != c.hidden || stored.film_dim != c.film_dim)
+      throw error(st.source() + ": the MLP '" + prefix +
+                  "' in the file has another architecture (widths, activation or film_dim)");
+  }
+  check_tensors<Scalar>(st, net.config(), prefix);
   for (std::size_t l = 0; l < net.layers(); ++l) {
     const std::string at = prefix + "layers." + std::to_string(l) + ".";
     net.weight(l) = st.get_matrix<Scalar>(at + "weight", net.weight(l).rows(), net.weight(l).cols());
@@ -82,7 +111,10 @@ void save(const mlp<Scalar>& net, const std::filesystem::path& file) {
 template <class Scalar = float>
 [[nodiscard]] mlp<Scalar> load_mlp(const std::filesystem::path& file) {
   const safetensors st = read_safetensors(file);
-  mlp<Scalar> net(read_mlp_config(st));
+  const mlp_config c = read_mlp_config(st);
+  if (c.widths.size() < 2) throw error(st.source() + ": an MLP needs at least two widths");
+  check_tensors<Scalar>(st, c);
+  mlp<Scalar> net(c);
   get(st, net);
   return net;
 }

@@ -128,10 +128,6 @@ class safetensors {
   // A row or column vector as shape [n].
   template <class Derived>
   void put_vector(std::string name, const Eigen::MatrixBase<Derived>& v) {
-    static_assert(Derived::RowsAtCompileTime == 1 || Derived::ColsAtCompileTime == 1 ||
-                      Derived::RowsAtCompileTime == Eigen::Dynamic ||
-                      Derived::ColsAtCompileTime == Eigen::Dynamic,
-                  "put_vector needs a vector; use put_matrix for a matrix");
     if (v.rows() != 1 && v.cols() != 1)
       throw format_error::create(source_, name,
                                  "put_vector needs a vector, got a " + std::to_string(v.rows()) +
@@ -165,6 +161,12 @@ class safetensors {
     return v;
   }
 
+  // The tensor `name`, after checking it exists with this dtype and shape (a format_error
+  // naming it otherwise).
+  [[nodiscard]] const tensor& require(std::string_view name, dtype type,
+                                      std::span<const std::int64_t> shape) const {
+    return checked(name, type, shape);
+  }
   [[nodiscard]] const tensor* find(std::string_view name) const noexcept {
     const auto it = tensors_.find(name);
     return it == tensors_.end() ? nullptr : &it->second;
