@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "ltldiff/diffusion/detail/network_model.hpp"
 #include "ltldiff/diffusion/detail/training_loop.hpp"
 #include "ltldiff/diffusion/network.hpp"
 #include "ltldiff/diffusion/schedule.hpp"
@@ -35,29 +36,27 @@ struct denoiser_config {
 };
 
 template <class Scalar = float>
-class denoiser {
+class denoiser : public detail::network_model<denoiser_config, Scalar> {
+  using base = detail::network_model<denoiser_config, Scalar>;
+
  public:
-  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using typename base::matrix;
+  using base::base;
+  using base::config;
+  using base::network;
 
-  template <class Engine>
-  denoiser(denoiser_config config, Engine& engine) : config_(config), net_(config.network(), engine) {}
-  explicit denoiser(denoiser_config config) : config_(config), net_(config.network()) {}
-
-  [[nodiscard]] const denoiser_config& config() const noexcept { return config_; }
-  [[nodiscard]] bool conditioned() const noexcept { return config_.embedding_size > 0; }
-  [[nodiscard]] conditioned_network<Scalar>& network() noexcept { return net_; }
-  [[nodiscard]] const conditioned_network<Scalar>& network() const noexcept { return net_; }
+  [[nodiscard]] bool conditioned() const noexcept { return config().embedding_size > 0; }
 
   // The conditioning column(s) [z ‖ obs]; either may have one column for all samples.
   [[nodiscard]] matrix condition(const Eigen::Ref<const matrix>& z,
                                  const Eigen::Ref<const matrix>& obs) const {
-    const auto ne = static_cast<Eigen::Index>(config_.embedding_size);
-    const auto no = static_cast<Eigen::Index>(config_.observation_size);
+    const auto ne = static_cast<Eigen::Index>(config().embedding_size);
+    const auto no = static_cast<Eigen::Index>(config().observation_size);
     if (z.rows() != ne || obs.rows() != no)
       throw dimension_error("denoiser: embedding has " + std::to_string(z.rows()) +
                                 " rows and observation " + std::to_string(obs.rows()) +
                                 ", expected " + std::to_string(ne) + " and " + std::to_string(no),
-                            config_.embedding_size + config_.observation_size,
+                            config().embedding_size + config().observation_size,
                             static_cast<std::size_t>(z.rows() + obs.rows()));
     const Eigen::Index cols = std::max<Eigen::Index>({z.cols(), obs.cols(), 1});
     // Each part present has one column for all samples or one per sample.
@@ -82,12 +81,8 @@ class denoiser {
   [[nodiscard]] matrix predict_noise(const Eigen::Ref<const matrix>& xt,
                                      const Eigen::Ref<const matrix>& c,
                                      std::span<const std::size_t> t) const {
-    return net_.forward(xt, c, t);
+    return network().forward(xt, c, t);
   }
-
- private:
-  denoiser_config config_;
-  conditioned_network<Scalar> net_;
 };
 
 // Demonstrations: clean trajectories (trajectory_size × M) and their conditioning (c × M, or

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "ltldiff/diffusion/detail/network_model.hpp"
 #include "ltldiff/diffusion/detail/training_loop.hpp"
 #include "ltldiff/diffusion/network.hpp"
 #include "ltldiff/diffusion/satisfaction.hpp"
@@ -38,27 +39,20 @@ struct regressor_config {
 };
 
 template <class Scalar = float>
-class regressor {
+class regressor : public detail::network_model<regressor_config, Scalar> {
+  using base = detail::network_model<regressor_config, Scalar>;
+
  public:
-  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
-
-  template <class Engine>
-  regressor(regressor_config config, Engine& engine) : config_(config), net_(config.network(), engine) {}
-  explicit regressor(regressor_config config) : config_(config), net_(config.network()) {}
-
-  [[nodiscard]] const regressor_config& config() const noexcept { return config_; }
-  [[nodiscard]] conditioned_network<Scalar>& network() noexcept { return net_; }
-  [[nodiscard]] const conditioned_network<Scalar>& network() const noexcept { return net_; }
+  using typename base::matrix;
+  using base::base;
+  using base::config;
+  using base::network;
 
   // Rows 0 … joint_size − 1: the predicted gradient; the last row (if any): the logit.
   [[nodiscard]] matrix predict(const Eigen::Ref<const matrix>& joint, const Eigen::Ref<const matrix>& z,
                                std::span<const std::size_t> t) const {
-    return net_.forward(joint, z, t);
+    return network().forward(joint, z, t);
   }
-
- private:
-  regressor_config config_;
-  conditioned_network<Scalar> net_;
 };
 
 struct regressor_loss_weights {
