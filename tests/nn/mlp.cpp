@@ -5,7 +5,6 @@
 
 #include <catch2/catch.hpp>
 
-#include "ltldiff/nn/detail/constants.hpp"
 
 using namespace ltldiff::nn;
 using matrix = Eigen::MatrixXd;

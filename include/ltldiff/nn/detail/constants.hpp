@@ -13,17 +13,12 @@ template <> struct constants<float> {
   static constexpr float exp_max = 80.0f;
   // Smallest norm a target gradient is normalised from; below it the direction is noise.
   static constexpr float tiny_norm = 1e-12f;
-  // Central-difference step and tolerance for gradient checks.
-  static constexpr float fd_step = 1e-2f;
-  static constexpr float fd_tolerance = 5e-2f;
 };
 
 template <> struct constants<double> {
   static constexpr double exp_clamp = 40.0;
   static constexpr double exp_max = 700.0;
   static constexpr double tiny_norm = 1e-30;
-  static constexpr double fd_step = 1e-6;
-  static constexpr double fd_tolerance = 1e-6;
 };
 
 }  // namespace ltldiff::nn::detail
