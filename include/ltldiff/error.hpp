@@ -56,11 +56,15 @@ class trace_error : public error {
 // A formula names a proposition that the data it is evaluated on does not provide.
 class proposition_error : public error {
  public:
-  proposition_error(const std::string& message, std::string proposition)
-      : error(message), proposition_(std::move(proposition)) {}
+  [[nodiscard]] static proposition_error create(const std::string& message,
+                                                std::string proposition) {
+    return proposition_error(message, std::move(proposition));
+  }
   [[nodiscard]] const std::string& proposition() const noexcept { return proposition_; }
 
  private:
+  proposition_error(const std::string& message, std::string proposition)
+      : error(message), proposition_(std::move(proposition)) {}
   std::string proposition_;
 };
 
@@ -69,13 +73,17 @@ class proposition_error : public error {
 // "source:line:column: field 'ltl_formula': reason".
 class spec_error : public error {
  public:
-  spec_error(const std::string& message, std::string field, std::size_t line, std::size_t column)
-      : error(message), field_(std::move(field)), line_(line), column_(column) {}
+  [[nodiscard]] static spec_error create(const std::string& message, std::string field,
+                                         std::size_t line, std::size_t column) {
+    return spec_error(message, std::move(field), line, column);
+  }
   [[nodiscard]] const std::string& field() const noexcept { return field_; }
   [[nodiscard]] std::size_t line() const noexcept { return line_; }
   [[nodiscard]] std::size_t column() const noexcept { return column_; }
 
  private:
+  spec_error(const std::string& message, std::string field, std::size_t line, std::size_t column)
+      : error(message), field_(std::move(field)), line_(line), column_(column) {}
   std::string field_;
   std::size_t line_;
   std::size_t column_;

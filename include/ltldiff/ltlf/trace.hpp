@@ -12,17 +12,14 @@
 #include <utility>
 #include <vector>
 
+#include "ltldiff/detail/join_names.hpp"
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/detail/bits.hpp"
 
 namespace ltldiff::ltlf {
 
 namespace detail {
-[[nodiscard]] inline std::string join_names(std::span<const std::string> names) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
-  return s + "]";
-}
+using ltldiff::detail::join_names;
 
 // The error for a formula atom that the data it meets (a trace, a task) does not provide.
 [[nodiscard]] inline proposition_error missing_proposition(
@@ -30,7 +27,7 @@ namespace detail {
     std::string_view whose = "the trace's") {
   std::string m = "formula proposition '" + name + "' is not among ";
   m.append(whose).append(" propositions ").append(join_names(props));
-  return proposition_error(m, name);
+  return proposition_error::create(m, name);
 }
 
 inline void check_propositions(std::span<const std::string> names) {

@@ -109,7 +109,7 @@ template <language_model Model>
         throw error(std::string("the model call failed: ") + e.what());
       }
       const extracted_json ex = extract_json_object(c.answer);
-      if (!ex.ok()) throw spec_error(ex.reason, "", 0, 0);
+      if (!ex.ok()) throw spec_error::create(ex.reason, "", 0, 0);
       task_spec s = task_spec::parse(ex.json, "candidate " + std::to_string(i), options.validation);
       // A formula nothing satisfies, or everything does, cannot guide anything.
       const ltlf::lint_report lint = ltlf::lint(s.store(), s.formula(), {}, 0);

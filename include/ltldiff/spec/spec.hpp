@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ltldiff/detail/join_names.hpp"
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/embedding.hpp"
 #include "ltldiff/ltlf/formula.hpp"
@@ -125,7 +126,7 @@ inline task_spec task_spec::parse(std::string_view text, std::string_view source
     m += ':' + std::to_string(pos.line) + ':' + std::to_string(pos.column) + ": ";
     if (!field.empty()) m += "field '" + field + "': ";
     m += reason;
-    return spec_error(m, field, pos.line, pos.column);
+    return spec_error::create(m, field, pos.line, pos.column);
   };
   const auto at = [&](std::string_view key, std::size_t element = detail::whole_value) {
     return detail::field_offset(text, object, key, element);
@@ -237,7 +238,7 @@ inline task_spec task_spec::parse(std::string_view text, std::string_view source
                    "'" + name + "' is not a declared proposition (write p1..p" +
                        std::to_string(s.props_.size()) +
                        ", a proposition's text in double quotes, or its identifier: " +
-                       ltlf::detail::join_names(s.atoms_) + ")");
+                       ltldiff::detail::join_names(s.atoms_) + ")");
       used[*index] = true;
       r = s.store_.atom(s.atoms_[*index]);
     } else if (g.arity() == 0) {
