@@ -19,22 +19,48 @@ option(LTLDIFF_INSTALL "Generate the install target" ${LTLDIFF_MAIN_PROJECT})
 
 include(GNUInstallDirs)
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3.10 REQUIRED)
+# One INTERFACE target per module, each with only its own dependencies (docs/cmake.md):
+#   ltldiff::ltlf        the LTLf core                      standard library only
+#   ltldiff::spec        task specifications, the generator  + nlohmann_json
+#   ltldiff::nn          the MLP, optimisers, safetensors     Eigen
+#   ltldiff::trajectory  trajectory traits and predicates     ltlf + Eigen
+#   ltldiff::diffusion   schedules, denoiser, regressor, LTLMAG   nn + trajectory
+#   ltldiff::http        the chat-model backend of spec       spec + cpp-httplib
+#   ltldiff::ltldiff     every component that could be built
+# A component whose dependency is missing is left out (with a message), so a project that
+# add_subdirectory()s ltldiff for the LTLf core needs neither Eigen nor nlohmann_json.
+set(LTLDIFF_COMPONENTS "")
+function(ltldiff_component name)
+  add_library(ltldiff_${name} INTERFACE)
+  add_library(ltldiff::${name} ALIAS ltldiff_${name})
+  set_target_properties(ltldiff_${name} PROPERTIES EXPORT_NAME ${name})
+  target_compile_features(ltldiff_${name} INTERFACE cxx_std_20)
+  target_include_directories(ltldiff_${name} INTERFACE
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(ltldiff_${name} INTERFACE ${ARGN})
+  set(LTLDIFF_COMPONENTS ${LTLDIFF_COMPONENTS} ${name} PARENT_SCOPE)
+endfunction()
 
-# ltldiff::ltlf — the LTLf core, standard library only.
-add_library(ltldiff_ltlf INTERFACE)
-add_library(ltldiff::ltlf ALIAS ltldiff_ltlf)
-set_target_properties(ltldiff_ltlf PROPERTIES EXPORT_NAME ltlf)
-target_compile_features(ltldiff_ltlf INTERFACE cxx_std_20)
-target_include_directories(ltldiff_ltlf INTERFACE
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The project's own tests and tools need every dependency; a parent project only those of the
+# components it links.
+if(LTLDIFF_MAIN_PROJECT)
+  set(ltldiff_requirement REQUIRED)
+else()
+  set(ltldiff_requirement QUIET)
+endif()
+find_package(Eigen3 3.4 ${ltldiff_requirement} NO_MODULE)
+find_package(nlohmann_json 3.10 ${ltldiff_requirement})
 
-# ltldiff::ltldiff — everything.
-add_library(ltldiff INTERFACE)
-add_library(ltldiff::ltldiff ALIAS ltldiff)
-target_link_libraries(ltldiff INTERFACE ltldiff_ltlf Eigen3::Eigen nlohmann_json::nlohmann_json)
+ltldiff_component(ltlf)
+if(TARGET nlohmann_json::nlohmann_json)
+  ltldiff_component(spec ltldiff_ltlf nlohmann_json::nlohmann_json)
+endif()
+if(TARGET Eigen3::Eigen)
+  ltldiff_component(nn Eigen3::Eigen)
+  ltldiff_component(trajectory ltldiff_ltlf Eigen3::Eigen)
+  ltldiff_component(diffusion ltldiff_nn ltldiff_trajectory)
+endif()
 
 # ltldiff::http — the OpenAI-compatible chat model backend (spec/chat_model.hpp), over Debian's
 # compiled cpp-httplib. Optional: without it everything else still builds.
@@ -42,16 +68,19 @@ find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(cpp_httplib QUIET IMPORTED_TARGET cpp-httplib)
 endif()
-if(TARGET PkgConfig::cpp_httplib)
-  set(LTLDIFF_HAVE_HTTP ON)
-  add_library(ltldiff_http INTERFACE)
-  add_library(ltldiff::http ALIAS ltldiff_http)
-  set_target_properties(ltldiff_http PROPERTIES EXPORT_NAME http)
-  target_link_libraries(ltldiff_http INTERFACE ltldiff PkgConfig::cpp_httplib)
+if(TARGET PkgConfig::cpp_httplib AND TARGET ltldiff_spec)
+  ltldiff_component(http ltldiff_spec PkgConfig::cpp_httplib)
 else()
-  set(LTLDIFF_HAVE_HTTP OFF)
   message(STATUS "ltldiff: cpp-httplib not found (libcpp-httplib-dev); no ltldiff::http target")
 endif()
+
+# ltldiff::ltldiff — everything that was built.
+add_library(ltldiff INTERFACE)
+add_library(ltldiff::ltldiff ALIAS ltldiff)
+foreach(c IN LISTS LTLDIFF_COMPONENTS)
+  target_link_libraries(ltldiff INTERFACE ltldiff_${c})
+endforeach()
+message(STATUS "ltldiff: components ${LTLDIFF_COMPONENTS}")
 
 if(LTLDIFF_MAIN_PROJECT)
   find_program(LTLDIFF_CCACHE ccache)
@@ -88,11 +117,16 @@ if(LTLDIFF_INSTALL)
   include(CMakePackageConfigHelpers)
   set(LTLDIFF_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/ltldiff)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(TARGETS ltldiff_ltlf ltldiff EXPORT ltldiffTargets)
-  if(LTLDIFF_HAVE_HTTP)
-    install(TARGETS ltldiff_http EXPORT ltldiffTargets)
-  endif()
-  install(EXPORT ltldiffTargets NAMESPACE ltldiff:: DESTINATION ${LTLDIFF_CMAKE_DIR})
+  # One export file per component, so the package config loads (and finds the dependencies
+  # of) only the components a consumer asks for.
+  foreach(c IN LISTS LTLDIFF_COMPONENTS)
+    install(TARGETS ltldiff_${c} EXPORT ltldiff_${c}_targets)
+    install(EXPORT ltldiff_${c}_targets NAMESPACE ltldiff:: DESTINATION ${LTLDIFF_CMAKE_DIR}
+            FILE ltldiff-${c}-targets.cmake)
+  endforeach()
+  install(TARGETS ltldiff EXPORT ltldiff_all_targets)
+  install(EXPORT ltldiff_all_targets NAMESPACE ltldiff:: DESTINATION ${LTLDIFF_CMAKE_DIR}
+          FILE ltldiff-all-targets.cmake)
   configure_package_config_file(cmake/ltldiffConfig.cmake.in
     ${PROJECT_BINARY_DIR}/ltldiffConfig.cmake INSTALL_DESTINATION ${LTLDIFF_CMAKE_DIR})
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/ltldiffConfigVersion.cmake

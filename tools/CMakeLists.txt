@@ -1,8 +1,13 @@
-add_executable(ltldiff_cli ltldiff/main.cpp ltldiff/args.cpp ltldiff/ltlf_commands.cpp
-  ltldiff/spec_commands.cpp ltldiff/automaton_commands.cpp ltldiff/model_commands.cpp)
+# The ltldiff command-line tool: main.cpp dispatches to one file per command in commands/.
+add_executable(ltldiff_cli ltldiff/main.cpp ltldiff/args.cpp
+  ltldiff/commands/parse.cpp ltldiff/commands/check.cpp ltldiff/commands/embed.cpp
+  ltldiff/commands/robustness.cpp ltldiff/commands/monitor.cpp ltldiff/commands/dfa.cpp
+  ltldiff/commands/equiv.cpp ltldiff/commands/lint.cpp ltldiff/commands/tensors.cpp
+  ltldiff/commands/generate.cpp)
 set_target_properties(ltldiff_cli PROPERTIES OUTPUT_NAME ltldiff)
-target_link_libraries(ltldiff_cli PRIVATE ltldiff::ltldiff ltldiff_strict)
-if(LTLDIFF_HAVE_HTTP)
+target_link_libraries(ltldiff_cli PRIVATE ltldiff::ltlf ltldiff::spec ltldiff::nn ltldiff_strict)
+target_compile_definitions(ltldiff_cli PRIVATE LTLDIFF_VERSION="${PROJECT_VERSION}")
+if(TARGET ltldiff::http)
   target_link_libraries(ltldiff_cli PRIVATE ltldiff::http)
   target_compile_definitions(ltldiff_cli PRIVATE LTLDIFF_HAVE_HTTP=1)
 endif()

@@ -1,5 +1,7 @@
-// ltldiff/ltldiff.hpp — everything ltldiff provides.
+// ltldiff/ltldiff.hpp — everything ltldiff provides: every module's umbrella.
 #pragma once
 
+#include "ltldiff/diffusion.hpp"
 #include "ltldiff/ltlf.hpp"
+#include "ltldiff/nn.hpp"
 #include "ltldiff/spec.hpp"

@@ -29,12 +29,41 @@ expect() {
   fi
 }
 
+# expect_match NAME RC PATTERN -- command args...: ltldiff's exit status is RC and a line of its
+# standard output matches the extended regular expression PATTERN (stderr is kept in $tmp/err).
+expect_match() {
+  local name=$1 rc=$2 pattern=$3
+  shift 4
+  local got_rc
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  got_rc=$?
+  if [[ $got_rc != "$rc" ]] || ! grep -qE -- "$pattern" "$tmp/out"; then
+    echo "FAIL $name: $*"
+    echo "  exit $got_rc (want $rc)"
+    echo "  stdout: $(head -c 2000 "$tmp/out")"
+    echo "  want a line matching: $pattern"
+    echo "  stderr: $(head -c 2000 "$tmp/err")"
+    failures=$((failures + 1))
+  else
+    echo "ok   $name"
+  fi
+}
+
 pick='G(!p3 -> (!p3 U p1)) & G(p1 -> X(F p2)) & G(p2 -> F p3)'
 
 expect parse 0 'G(!p3 -> !p3 U p1) & G(p1 -> X F p2) & G(p2 -> F p3)' '' -- "$bin" parse "$pick"
 expect parse-full 0 '(G((!p3) -> ((!p3) U p1))) & (G(p1 -> (X(F p2))))' '' -- \
   "$bin" parse --full-parens 'G(!p3 -> (!p3 U p1)) & G(p1 -> X(F p2))'
 expect parse-spot 0 'G F p2' '' -- "$bin" parse 'GFp2'
+# Propositions: a word that starts lowercase is one atom (camelCase too); an uppercase word is
+# unary operator letters and an optional atom; U, R, W are binary only as words of their own.
+expect parse-camel 0 'isUp' '' -- "$bin" parse 'isUp'
+expect parse-camel-until 0 'isWet U aUb' '' -- "$bin" parse 'isWet U aUb'
+expect parse-prefixes 0 'X F a & WX p & F p2 & G F doorOpen' '' -- "$bin" parse 'XFa & WXp & Fp2 & GFdoorOpen'
+expect parse-atom-with-U 0 'p1Uq | p1 U q' '' -- "$bin" parse 'p1Uq | p1 U q'
+expect parse-glued-binary 2 '' "byte 1: binary operator 'U' must stand apart from the letters next to it" -- \
+  "$bin" parse 'XU a'
+expect parse-bad-escape 2 '' 'byte 2: unknown escape in quoted proposition' -- "$bin" parse '"a\q"'
 expect parse-error 2 '' $'ltlf parse error at byte 6: expected a formula, found end of input\n  G(a ->\n        ^' -- \
   "$bin" parse 'G(a ->'
 
@@ -42,7 +71,7 @@ printf '%s\n' "$pick" >"$tmp/pick.ltl"
 expect parse-file 0 'G(!p3 -> !p3 U p1) & G(p1 -> X F p2) & G(p2 -> F p3)' '' -- "$bin" parse -f "$tmp/pick.ltl"
 expect parse-stdin 0 'G(!p3 -> !p3 U p1) & G(p1 -> X F p2) & G(p2 -> F p3)' '' -- \
   bash -c "\"$bin\" parse -f - <\"$tmp/pick.ltl\""
-expect parse-missing-file 2 '' "cannot open '$tmp/none.ltl': No such file or directory" -- \
+expect parse-missing-file 2 '' "cannot open formula file '$tmp/none.ltl': No such file or directory" -- \
   "$bin" parse -f "$tmp/none.ltl"
 
 expect check-sat 0 satisfied '' -- "$bin" check "$pick" --trace '{};p1;p1,p2;p2,p3'
@@ -51,8 +80,13 @@ expect check-positions 0 $'0 satisfied\n1 satisfied\n2 satisfied\n3 satisfied' '
   "$bin" check "$pick" --trace '{};p1;p1,p2;p2,p3' --positions
 expect check-positions-x 0 $'0 satisfied\n1 violated' '' -- "$bin" check 'X a' --trace ';a' --positions
 expect check-positions-viol 1 $'0 violated\n1 satisfied\n2 violated' '' -- "$bin" check 'X a' --trace 'a;;a' --positions
-expect check-unknown-prop 2 '' "--trace:1:4: proposition 'p4' is not one of [p3, p1, p2]" -- \
-  "$bin" check "$pick" --trace 'p1;p4'
+# A compact trace may name propositions the formula does not use, as a CSV may have more columns.
+expect check-extra-prop 0 satisfied '' -- "$bin" check "$pick" --trace '{};p1,p4;p1,p2;p2,p3'
+expect check-extra-prop-x 1 violated '' -- "$bin" check 'X true' --trace a
+expect check-extra-prop-wx 0 satisfied '' -- "$bin" check 'WX false' --trace a
+expect check-camel-trace 0 satisfied '' -- "$bin" check 'F isUp' --trace ';isUp'
+expect check-trace-bad-escape 2 '' '--trace:1:3: unknown escape in quoted proposition' -- \
+  "$bin" check a --trace '"a\q"'
 expect check-empty-trace 2 '' '--trace:1:1: empty trace' -- "$bin" check "$pick" --trace ''
 
 printf 'p1,p2,p3\n0,0,0\n1,0,0\n1,1,0\n0,1,1\n' >"$tmp/good.csv"
@@ -61,6 +95,12 @@ expect check-csv-file-formula 0 satisfied '' -- "$bin" check -f "$tmp/pick.ltl" 
 expect check-csv-stdin 0 satisfied '' -- bash -c "\"$bin\" check '$pick' - <\"$tmp/good.csv\""
 expect check-both-stdin 2 '' 'cannot both come from standard input' -- \
   "$bin" check -f - - </dev/null
+expect monitor-both-stdin 2 '' 'the formula and the trace cannot both come from standard input' -- \
+  bash -c "printf 'a\\n0\\n1\\n' | \"$bin\" monitor -f - -"
+expect robustness-both-stdin 2 '' 'the formula and the signals cannot both come from standard input' -- \
+  "$bin" robustness -f - - </dev/null
+printf 'isUp,other\n0,1\n1,0\n' >"$tmp/camel.csv"
+expect check-camel-csv 0 satisfied '' -- "$bin" check 'F isUp' "$tmp/camel.csv"
 printf 'p1,p2\n0,1\n' >"$tmp/short.csv"
 expect check-missing-column 2 '' "formula proposition 'p3' is not among the trace's propositions [p1, p2]" -- \
   "$bin" check "$pick" "$tmp/short.csv"
@@ -83,7 +123,7 @@ expect check-long-formula 0 satisfied '' -- "$bin" check -f "$tmp/long.ltl" --tr
 expect embed-csv 0 '1,0,0,0,0,0,0,0,1,0,0,0' '' -- "$bin" embed 'F a' --props a,b --dim 12
 expect embed-json 0 '[0,0,0,1,0,0,0,0,0.5,0,0,0,0,0,0,0.5,0,0.5,0,0]' '' -- \
   "$bin" embed 'a U !b' --props a,b --dim 20 --format json
-expect embed-default-dim 0 128 '' -- bash -c "\"$bin\" embed 'G(p1 -> X F p2)' --props p1,p2 | tr ',' '\\n' | wc -l"
+expect_match embed-default-dim 0 '^([^,]*,){127}[^,]*$' -- "$bin" embed 'G(p1 -> X F p2)' --props p1,p2
 expect embed-overflow 2 '' 'embedding: the formula needs 129 dimensions, more than the 128 available' -- \
   "$bin" embed 'F F F F F F F F F F F F F F F F a' --props a
 expect embed-unknown-prop 2 '' "formula proposition 'q' is not among the task's propositions [a, b]" -- \
@@ -96,29 +136,30 @@ expect robustness 0 1 '' -- "$bin" robustness 'a U b' "$tmp/sig.csv"
 expect robustness-inf 0 '-inf' '' -- "$bin" robustness 'X X X a' "$tmp/sig.csv"
 expect robustness-bottom 0 '-7' '' -- "$bin" robustness 'X X X a' "$tmp/sig.csv" --bottom -7
 expect robustness-grad 0 $'-3\na,b\n0,0\n1,0\n0,0' '' -- "$bin" robustness 'X a' "$tmp/sig.csv" --grad
-expect robustness-smooth 0 '' '' -- bash -c "\"$bin\" robustness 'F b' $tmp/sig.csv --smooth 0.01 | grep -q '^4'"
+expect_match robustness-smooth 0 '^4' -- "$bin" robustness 'F b' "$tmp/sig.csv" --smooth 0.01
 expect robustness-stdin 0 '1' '' -- bash -c "\"$bin\" robustness 'F(a & !b)' - <$tmp/sig.csv"
 printf 'a,b\n1,x\n' >"$tmp/badsig.csv"
 expect robustness-bad-csv 2 '' "$tmp/badsig.csv:2:3: expected a number for 'b', found 'x'" -- \
   "$bin" robustness 'F a' "$tmp/badsig.csv"
-expect robustness-bad-smooth 2 '' "--smooth must be a number, not 'warm'" -- \
+expect robustness-bad-smooth 2 '' "--smooth must be a number ≥ 0, not 'warm'" -- \
   "$bin" robustness 'F a' "$tmp/sig.csv" --smooth warm
 
 expect dfa 0 $'2 states (1 accepting), 3 edges over 1 propositions\n0 (initial): !a -> 0; a -> 1\n1 (accepting): true -> 1' '' -- "$bin" dfa 'F a'
-expect dfa-dot 0 '' '' -- bash -c "\"$bin\" dfa 'a U b' --dot | grep -q 'doublecircle'"
+expect_match dfa-dot 0 'doublecircle' -- "$bin" dfa 'a U b' --dot
 expect equiv-same 0 equivalent '' -- "$bin" equiv 'a W b' 'a U b | G a'
 expect equiv-different 1 $'different\n{}  (satisfies the second formula only)' '' -- "$bin" equiv 'X a' 'WX a'
 expect monitor 0 $'0 presumably-violated\n1 presumably-violated\n2 satisfied\n3 satisfied' '' -- "$bin" monitor 'F a' --trace ';;a;'
 # Each prefix as a finished trace: {} misses the grasp, and the grasp may not be the last step.
 expect monitor-csv 0 $'0 presumably-violated\n1 presumably-violated\n2 presumably-violated\n3 presumably-satisfied' '' -- "$bin" monitor "$pick" "$tmp/good.csv"
-expect lint-ok 0 '' '' -- bash -c "\"$bin\" lint 'a | F a' --props a,b | grep -q 'vacuous: occurrence 2 (a) can be replaced by false'"
-expect lint-unused 0 '' '' -- bash -c "\"$bin\" lint 'F a' --props a,b | grep -q 'unused proposition: b'"
-expect lint-unsat 1 '' '' -- bash -c "\"$bin\" lint $data/specs/take_photo.json >$tmp/lint.out; rc=\$?; grep -q 'reading X as WX makes it satisfiable' $tmp/lint.out && exit \$rc"
+expect_match lint-ok 0 'vacuous: occurrence 2 \(a\) can be replaced by false' -- "$bin" lint 'a | F a' --props a,b
+expect_match lint-unused 0 'unused proposition: b' -- "$bin" lint 'F a' --props a,b
+expect_match lint-unsat 1 'reading X as WX makes it satisfiable' -- "$bin" lint "$data/specs/take_photo.json"
 expect lint-valid 1 'valid: every finite trace satisfies it (it constrains nothing)' '' -- "$bin" lint 'F a | G !a'
 
 tasks=$data/tasks
 replay=$data/replays/take_photo.jsonl
-expect generate-replay 0 '' '' -- bash -c "\"$bin\" generate --task-file $tasks/take_photo.txt --replay $replay 2>$tmp/gen.err | grep -q '\"task\": \"Take Photo\"'"
+expect_match generate-replay 0 '"task": "Take Photo"' -- "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$replay"
+cp "$tmp/err" "$tmp/gen.err"
 expect generate-progress 0 '' '' -- bash -c "grep -q '^candidate 3/10: rejected  candidate 3:9:3: malformed JSON' $tmp/gen.err && grep -q '^candidate 1/10: rejected  unsatisfiable: no finite trace satisfies it' $tmp/gen.err && grep -q '^chose candidate 5: chosen by the model on re-examination (its option 1 of 2)' $tmp/gen.err"
 expect generate-out 0 '' 'wrote' -- "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$replay" --out "$tmp/spec.json"
 expect generate-out-valid 0 '' '' -- bash -c "grep -q '\"ltl_formula\"' $tmp/spec.json"
@@ -139,8 +180,8 @@ grep '^formula = ' "$data/paper_formulas.txt" | sed 's/^formula = //' | while IF
     { echo "FAIL paper formula round trip: $f"; exit 1; }
 done || failures=$((failures + 1))
 
-expect help 0 '' '' -- bash -c "\"$bin\" --help | grep -q 'check       check a formula'"
-expect check-help 0 '' '' -- bash -c "\"$bin\" check --help | grep -q 'Exit status: 0 satisfied, 1 violated, 2 error.'"
+expect_match help 0 'check       check a formula' -- "$bin" --help
+expect_match check-help 0 'Exit status: 0 satisfied, 1 violated, 2 error\.' -- "$bin" check --help
 expect unknown-command 2 '' "ltldiff: unknown command 'frob'" -- "$bin" frob
 expect version 0 'ltldiff 0.1.0' '' -- "$bin" --version
 

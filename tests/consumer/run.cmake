@@ -1,5 +1,6 @@
-# cmake -DMODE=find_package|add_subdirectory ... -P run.cmake: configure, build and run the
-# consumer project. find_package mode first installs the ltldiff build tree into WORK/prefix.
+# cmake -DMODE=find_package|add_subdirectory -DUSES=ltlf|learning|all ... -P run.cmake:
+# configure, build and run the consumer project. find_package mode first installs the ltldiff
+# build tree into WORK/prefix.
 function(step)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -9,7 +10,7 @@ function(step)
 endfunction()
 
 file(REMOVE_RECURSE ${WORK})
-set(config -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release)
+set(config -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release -DUSES=${USES})
 if(MODE STREQUAL "find_package")
   step(${CMAKE_COMMAND} --install ${LTLDIFF_BUILD} --prefix ${WORK}/prefix)
   step(${CMAKE_COMMAND} -S ${CONSUMER} -B ${WORK}/build ${config} -DCMAKE_PREFIX_PATH=${WORK}/prefix)
@@ -17,5 +18,4 @@ else()
   step(${CMAKE_COMMAND} -S ${CONSUMER} -B ${WORK}/build ${config} -DLTLDIFF_SOURCE=${LTLDIFF_SOURCE})
 endif()
 step(${CMAKE_COMMAND} --build ${WORK}/build)
-step(${WORK}/build/core_only)
-step(${WORK}/build/everything)
+step(${WORK}/build/consumer)

@@ -47,13 +47,38 @@ TEST_CASE("alternative spellings read as the canonical operators", "[ltlf][parse
   CHECK(parse(s, "a W X b") == s.make(op::weak_until, s.atom("a"), s.make(op::next, s.atom("b"))));
 }
 
-TEST_CASE("operators glued to atoms read as Spot reads them", "[ltlf][parse]") {
+TEST_CASE("a word that starts lowercase is one atom, camelCase and operator letters included",
+          "[ltlf][parse]") {
+  formula_store s;
+  CHECK(s.atom_name(parse(s, "isUp")) == "isUp");
+  CHECK(s.atom_name(parse(s, "isWet")) == "isWet");
+  CHECK(s.atom_name(parse(s, "aUb")) == "aUb");
+  CHECK(s.atom_name(parse(s, "doorOpen")) == "doorOpen");
+  CHECK(s.atom_name(parse(s, "meat_grasped_2")) == "meat_grasped_2");
+  CHECK(s.atom_name(parse(s, "_xFGU")) == "_xFGU");
+  CHECK(parse(s, "p1Uq").is(op::atom));
+  CHECK(parse(s, "p1 U q") == s.make(op::until, s.atom("p1"), s.atom("q")));
+  CHECK(parse(s, "isUp U isWet") == s.make(op::until, s.atom("isUp"), s.atom("isWet")));
+  CHECK(parse(s, "trueValue").is(op::atom));
+}
+
+TEST_CASE("a word that starts uppercase is unary operator letters and an optional atom",
+          "[ltlf][parse]") {
   formula_store s;
   CHECK(parse(s, "GFp") == parse(s, "G(F(p))"));
   CHECK(parse(s, "Fp2") == parse(s, "F(p2)"));
+  CHECK(parse(s, "XFa") == parse(s, "X(F(a))"));
+  CHECK(parse(s, "WXp") == parse(s, "WX p"));
   CHECK(parse(s, "XWXa") == parse(s, "X WX a"));
-  CHECK(parse(s, "aUb") == parse(s, "a U b"));
+  CHECK(parse(s, "NGa") == parse(s, "WX G a"));
+  CHECK(parse(s, "GFisUp") == parse(s, "G F isUp"));
+  CHECK(parse(s, "Ftrue") == parse(s, "F true"));
+  CHECK(parse(s, "FG(a)") == parse(s, "F G a"));
   CHECK(parse(s, "G(p1->XFp2)") == parse(s, "G(p1 -> X(F p2))"));
+  // U, R and W are the binary operators as words of their own.
+  CHECK(parse(s, "a U b") == s.make(op::until, s.atom("a"), s.atom("b")));
+  CHECK(parse(s, "a R(b)") == s.make(op::release, s.atom("a"), s.atom("b")));
+  CHECK(parse(s, "a W!b") == s.make(op::weak_until, s.atom("a"), s.make(op::not_, s.atom("b"))));
 }
 
 TEST_CASE("atoms are lowercase identifiers or quoted strings", "[ltlf][parse]") {
@@ -90,6 +115,16 @@ TEST_CASE("errors carry the byte offset and a caret line", "[ltlf][parse]") {
         "ltlf parse error at byte 4: expected a formula, found ')'\n  a & ) b\n      ^");
   CHECK(message("a)") == "ltlf parse error at byte 1: unmatched ')'\n  a)\n   ^");
   CHECK(message("M a") == "ltlf parse error at byte 0: unknown operator 'M'\n  M a\n  ^");
+  CHECK(message("FQa") == "ltlf parse error at byte 1: unknown operator 'Q'\n  FQa\n   ^");
+  CHECK(message("XU a") == "ltlf parse error at byte 1: binary operator 'U' must stand apart "
+                           "from the letters next to it\n  XU a\n   ^");
+  CHECK(message("a UX b") == "ltlf parse error at byte 2: binary operator 'U' must stand apart "
+                             "from the letters next to it\n  a UX b\n    ^");
+  CHECK(message("F2") == "ltlf parse error at byte 1: unexpected character '2'\n  F2\n   ^");
+  CHECK(message("aU(b)") ==
+        "ltlf parse error at byte 2: expected an operator or ')', found '('\n  aU(b)\n    ^");
+  CHECK(message(R"("a\q")") == "ltlf parse error at byte 2: unknown escape in quoted proposition "
+                               "(only \\\" and \\\\ are allowed)\n  \"a\\q\"\n    ^");
   CHECK(message("a @ b") ==
         "ltlf parse error at byte 2: unexpected character '@'\n  a @ b\n    ^");
   CHECK(message("F \"meat") ==

@@ -23,6 +23,9 @@ TEST_CASE("printing uses minimal parentheses and canonical spelling", "[ltlf][pr
   CHECK(canon("N a <=> WX a") == "WX a <-> WX a");
   CHECK(canon("F \"meat grasped\" & \"true\"") == "F \"meat grasped\" & \"true\"");
   CHECK(canon("true U false") == "true U false");
+  CHECK(canon("isUp U aUb") == "isUp U aUb");
+  CHECK(to_string(s, s.atom("Up")) == "\"Up\"");
+  CHECK(to_string(s, s.atom("2a")) == "\"2a\"");
 }
 
 TEST_CASE("full_parens parenthesises every compound operand", "[ltlf][print]") {
@@ -36,7 +39,8 @@ TEST_CASE("parse(print(f)) == f for random formulas", "[ltlf][print][property]")
   INFO("seed " << seed);
   std::mt19937_64 rng(seed);
   formula_store s;
-  const std::vector<std::string> atoms{"a", "b2", "_c", "meat grasped", "x\"y\\z", "true", "U"};
+  const std::vector<std::string> atoms{"a", "b2", "_c", "meat grasped", "x\"y\\z", "true", "U",
+                                      "isUp", "pUq", "Fp", "two\nlines"};
   for (int i = 0; i < 500; ++i) {
     const formula f = ltldiff::support::random_formula(s, rng, 7, atoms);
     const std::string minimal = to_string(s, f);

@@ -64,6 +64,27 @@ TEST_CASE("compact notation: ';' between steps, ',' between true atoms", "[ltlf]
   CHECK(rows(parse_trace_string(";")) == std::vector<std::string>{"", ""});
   const trace fixed = parse_trace_string("b;a", {"a", "b", "c"});
   CHECK(rows(fixed) == std::vector<std::string>{"010", "100"});
+  CHECK(rows(parse_trace_string("isUp;door_2Open", {})) == std::vector<std::string>{"10", "01"});
+}
+
+TEST_CASE("compact notation over given propositions: the alphabet is the union",
+          "[ltlf][read_trace]") {
+  // A run may carry signals the formula does not read; the given ones exist even unnamed.
+  const trace tr = parse_trace_string("a;x,b", {"b", "c"});
+  CHECK(tr.propositions() == std::vector<std::string>{"b", "c", "a", "x"});
+  CHECK(rows(tr) == std::vector<std::string>{"0010", "1001"});
+  CHECK(parse_trace_string("a", {}).propositions() == std::vector<std::string>{"a"});
+  CHECK_THROWS_WITH(parse_trace_string("a", {"b", "b"}), "trace: duplicate proposition 'b'");
+}
+
+TEST_CASE("quoted names read as in formulas", "[ltlf][read_trace]") {
+  CHECK(parse_trace_string(R"("say \"hi\" \\ bye")").propositions()[0] == R"(say "hi" \ bye)");
+  CHECK(parse_trace_string("\"two\nlines\";b").propositions()[0] == "two\nlines");
+  CHECK_THROWS_WITH(parse_trace_string(R"(b;"a\q")"),
+                    R"(<trace>:1:5: unknown escape in quoted proposition (only \" and \\ are allowed))");
+  CHECK_THROWS_WITH(parse_trace_string("\"\""), "<trace>:1:1: empty quoted proposition");
+  // Line and column count from the last line break before the place, inside quotes too.
+  CHECK_THROWS_WITH(parse_trace_string("\"a\nb\" c"), "<trace>:2:4: expected ',' or ';', found character 'c'");
 }
 
 TEST_CASE("compact notation errors name line and column", "[ltlf][read_trace]") {
@@ -75,8 +96,8 @@ TEST_CASE("compact notation errors name line and column", "[ltlf][read_trace]") 
   CHECK_THROWS_WITH(parse_trace_string("{a;b"), "<trace>:1:3: expected '}'");
   CHECK_THROWS_WITH(parse_trace_string("a}"), "<trace>:1:2: unmatched '}'");
   CHECK_THROWS_WITH(parse_trace_string("\"ab"), "<trace>:1:1: unterminated quoted proposition");
-  CHECK_THROWS_WITH(parse_trace_string("a;\nb,p11", {"a", "b", "p1"}),
-                    "<trace>:2:3: proposition 'p11' is not one of [a, b, p1]");
+  CHECK_THROWS_WITH(parse_trace_string("a;\nb,%", {"a", "b", "p1"}),
+                    "<trace>:2:3: expected a proposition name, found character '%'");
 }
 
 TEST_CASE("to_string(trace) reads back as the same trace", "[ltlf][read_trace]") {

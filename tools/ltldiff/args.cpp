@@ -1,11 +1,13 @@
 #include "args.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
+#include <charconv>
+#include <cmath>
 #include <iostream>
 #include <iterator>
 #include <sstream>
+
+#include "ltldiff/detail/read_file.hpp"
+#include "ltldiff/ltlf/read_trace.hpp"
 
 namespace ltldiff::cli {
 
@@ -51,17 +53,89 @@ std::vector<std::string> split_list(const std::string& text) {
   }
 }
 
-std::string read_file(const std::string& path) {
-  if (path == "-") {
-    std::ostringstream ss;
-    ss << std::cin.rdbuf();
-    return ss.str();
+std::string read_input(const std::string& path, std::string_view what) {
+  if (path != "-") return ltldiff::detail::read_file(path, what);
+  std::ostringstream ss;
+  ss << std::cin.rdbuf();
+  if (std::cin.bad()) throw error("cannot read standard input");
+  return ss.str();
+}
+
+std::string input_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+
+formula_input::formula_input(args& a, std::size_t data_count, std::string_view data_kind,
+                             std::optional<std::string_view> compact_option)
+    : data_kind_(data_kind) {
+  const std::optional<std::string> file = a.option("-f");
+  if (compact_option) compact_ = a.option(*compact_option);
+  const std::size_t data_positionals = compact_ ? 0 : data_count;
+  const std::size_t want = (file ? 0 : 1) + data_positionals;
+  std::vector<std::string> pos = a.positionals(want, want);
+  if (data_positionals) {
+    data_ = pos.back();
+    if (*data_ == "-" && file && *file == "-")
+      throw usage_error("the formula and the " + std::string(data_kind) +
+                        " cannot both come from standard input");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw error("cannot open '" + path + "': " + std::strerror(errno));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw error("cannot read '" + path + "'");
-  return text;
+  from_file_ = file.has_value();
+  formula_ = file ? read_input(*file, "formula file") : pos.front();
+}
+
+ltlf::trace read_trace(const formula_input& in, const std::vector<std::string>& atoms) {
+  if (in.compact()) return ltlf::parse_trace_string(*in.compact(), atoms, "--trace");
+  return ltlf::parse_trace_csv(in.data_text(), input_name(in.data_path()));
+}
+
+template <class T>
+  requires std::integral<T> || std::floating_point<T>
+T parse_number(std::string_view text, std::string_view option, T min, T max) {
+  T v{};
+  const char* end = text.data() + text.size();
+  const auto [p, ec] = std::from_chars(text.data(), end, v);
+  bool ok = !text.empty() && ec == std::errc() && p == end && v >= min && v <= max;
+  if constexpr (std::floating_point<T>) ok = ok && !std::isnan(v);
+  if (ok) return v;
+  std::string m(option);
+  m += std::floating_point<T> ? " must be a number" : " must be a whole number";
+  const bool bounded_below = min != std::numeric_limits<T>::lowest();
+  const bool bounded_above = max != std::numeric_limits<T>::max();
+  const auto str = [](T x) { return format_number(static_cast<double>(x)); };
+  if (bounded_below && bounded_above) m += " from " + str(min) + " to " + str(max);
+  else if (bounded_below) m += " ≥ " + str(min);
+  else if (bounded_above) m += " ≤ " + str(max);
+  throw usage_error(m + ", not '" + std::string(text) + "'");
+}
+
+template double parse_number<double>(std::string_view, std::string_view, double, double);
+template std::size_t parse_number<std::size_t>(std::string_view, std::string_view, std::size_t,
+                                               std::size_t);
+
+void append_csv_field(std::string& out, std::string_view name) {
+  const bool plain = name.find_first_of(",\"\r\n") == std::string_view::npos &&
+                     (name.empty() || (name.front() != ' ' && name.back() != ' '));
+  if (plain) {
+    out += name;
+    return;
+  }
+  out += '"';
+  for (char c : name) out += c == '"' ? std::string_view("\"\"") : std::string_view(&c, 1);
+  out += '"';
+}
+
+std::string format_number(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+std::string format_number(float v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+std::string padded(std::string_view text, std::size_t width) {
+  std::string out(text);
+  out.append(text.size() < width ? width - text.size() : 1, ' ');
+  return out;
 }
 
 }  // namespace ltldiff::cli

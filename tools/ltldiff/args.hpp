@@ -1,6 +1,11 @@
-// tools/ltldiff/args.hpp — the small argument reader shared by the ltldiff subcommands.
+// tools/ltldiff/args.hpp — what every ltldiff subcommand shares: the argument reader, the
+// formula and data inputs (with the one-standard-input rule), numbers with ranges, CSV output
+// and column padding.
 #pragma once
 
+#include <concepts>
+#include <cstddef>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -8,6 +13,7 @@
 #include <vector>
 
 #include "ltldiff/error.hpp"
+#include "ltldiff/ltlf/trace.hpp"
 
 namespace ltldiff::cli {
 
@@ -40,23 +46,54 @@ class args {
 // "a,b,c" → {"a", "b", "c"} (empty items kept, so errors can name them).
 std::vector<std::string> split_list(const std::string& text);
 
-// Reads a whole file, or standard input for "-"; errors name the file.
-std::string read_file(const std::string& path);
+// A whole file, or standard input for "-"; errors name the file and its kind `what`
+// ("cannot open formula file 'x.ltl': No such file or directory").
+std::string read_input(const std::string& path, std::string_view what);
+// How messages name an input: "<stdin>" for "-".
+std::string input_name(const std::string& path);
 
-// Where FORMULA comes from: `-f FILE` (read before the positionals are counted) or the first
-// positional.
-struct formula_input {
-  explicit formula_input(args& a) : file(a.option("-f")) {}
-  [[nodiscard]] std::size_t positionals_taken() const { return file ? 0 : 1; }
-  [[nodiscard]] bool from_stdin() const { return file && *file == "-"; }
-  // Reads the formula, consuming its positional if it is one.
-  std::string take(std::vector<std::string>& positionals) const {
-    if (file) return read_file(*file);
-    std::string text = std::move(positionals.front());
-    positionals.erase(positionals.begin());
-    return text;
-  }
-  std::optional<std::string> file;
+// A command's FORMULA (a positional, or `-f FILE`) followed by `data_count` (0 or 1) data
+// positionals — a CSV file or '-' — where `compact_option` (e.g. "--trace"), when given on the
+// command line, replaces the data positional. The positionals are counted and at most one
+// input may be standard input before anything is read. Commands read their own flags first.
+class formula_input {
+ public:
+  formula_input(args& a, std::size_t data_count = 0, std::string_view data_kind = "trace",
+                std::optional<std::string_view> compact_option = std::nullopt);
+
+  [[nodiscard]] const std::string& formula() const noexcept { return formula_; }
+  [[nodiscard]] bool from_file() const noexcept { return from_file_; }
+  // The data positional ("-" for standard input); only when there is one.
+  [[nodiscard]] const std::string& data_path() const { return data_.value(); }
+  [[nodiscard]] std::string data_text() const { return read_input(data_path(), data_kind_ + " file"); }
+  [[nodiscard]] const std::optional<std::string>& compact() const noexcept { return compact_; }
+
+ private:
+  std::string formula_;
+  bool from_file_ = false;
+  std::optional<std::string> data_;
+  std::string data_kind_;
+  std::optional<std::string> compact_;
 };
+
+// The trace of a check-like command: `--trace STEPS` over `atoms` (the formula's propositions,
+// present even where no step names them; other names are accepted), or the CSV data input.
+ltlf::trace read_trace(const formula_input& in, const std::vector<std::string>& atoms);
+
+// `text` as a number of type T within [min, max]; otherwise usage_error naming `option`
+// ("-k must be a whole number from 1 to 100, not 'ten'").
+template <class T>
+  requires std::integral<T> || std::floating_point<T>
+T parse_number(std::string_view text, std::string_view option,
+               T min = std::numeric_limits<T>::lowest(), T max = std::numeric_limits<T>::max());
+
+// `name` as one CSV field (quoted when it holds a comma, a quote, a line break or edge spaces).
+void append_csv_field(std::string& out, std::string_view name);
+// A number in the shortest form that reads back to the same value of its type.
+std::string format_number(double v);
+std::string format_number(float v);
+
+// `text` followed by spaces up to `width` columns, and at least one.
+std::string padded(std::string_view text, std::size_t width);
 
 }  // namespace ltldiff::cli

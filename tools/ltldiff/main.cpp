@@ -3,18 +3,20 @@
 #include <span>
 #include <string_view>
 
-#include "commands.hpp"
+#include "command.hpp"
+
+#ifndef LTLDIFF_VERSION
+#error "LTLDIFF_VERSION comes from the project version in CMakeLists.txt"
+#endif
 
 namespace {
-
-constexpr std::string_view version = "0.1.0";
 
 void print_help(std::ostream& out) {
   out << "usage: ltldiff <command> [arguments]   (ltldiff <command> --help for details)\n\n"
          "LTLf specifications for robot learning and multi-agent diffusion policies.\n\n"
          "commands:\n";
-  for (const auto& c : ltldiff::cli::commands)
-    out << "  " << c.name << std::string(12 - c.name.size(), ' ') << c.summary << '\n';
+  for (const ltldiff::cli::command* c : ltldiff::cli::commands)
+    out << "  " << ltldiff::cli::padded(c->name, 12) << c->summary << '\n';
   out << "\nExit status: 0 success (or satisfied), 1 violated, 2 error.\n";
 }
 
@@ -32,20 +34,20 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (name == "--version") {
-    std::cout << "ltldiff " << version << '\n';
+    std::cout << "ltldiff " << LTLDIFF_VERSION << '\n';
     return 0;
   }
-  for (const auto& c : ltldiff::cli::commands) {
-    if (c.name != name) continue;
+  for (const ltldiff::cli::command* c : ltldiff::cli::commands) {
+    if (c->name != name) continue;
     ltldiff::cli::args a(std::string(name), all.subspan(1));
     if (a.flag("--help") || a.flag("-h")) {
-      std::cout << c.usage;
+      std::cout << c->usage;
       return 0;
     }
     try {
-      return c.run(a);
+      return c->run(a);
     } catch (const ltldiff::cli::usage_error& e) {
-      std::cerr << "ltldiff " << name << ": " << e.what() << "\n\n" << c.usage;
+      std::cerr << "ltldiff " << name << ": " << e.what() << "\n\n" << c->usage;
     } catch (const std::exception& e) {
       std::cerr << "ltldiff " << name << ": " << e.what() << '\n';
     }

@@ -2,18 +2,12 @@
 #pragma once
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <iostream>
-#include <iterator>
 #include <optional>
-#include <span>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "ltldiff/detail/read_file.hpp"
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/detail/lexer.hpp"
 #include "ltldiff/ltlf/trace.hpp"
@@ -173,38 +167,27 @@ inline void check_row_width(std::string_view source, std::size_t line_no, std::s
   return tr;
 }
 
-// Reads a whole file (or "-" for standard input) and parses it as CSV.
+// Reads a whole file and parses it as CSV; errors name the file. (Standard input is the
+// caller's to read: pass its text to parse_trace_csv.)
 [[nodiscard]] inline trace read_trace_csv_file(const std::string& path) {
-  std::string text;
-  if (path == "-") {
-    std::ostringstream ss;
-    ss << std::cin.rdbuf();
-    text = ss.str();
-    return parse_trace_csv(text, "<stdin>");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw error("cannot open trace file '" + path + "': " + std::strerror(errno));
-  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) throw error("cannot read trace file '" + path + "'");
-  return parse_trace_csv(text, path);
+  return parse_trace_csv(ltldiff::detail::read_file(path, "trace file"), path);
 }
 
 namespace detail {
 
-// The compact notation, with the proposition list either fixed in advance or collected.
+// The compact notation. The propositions are `names` (present even when never mentioned), then
+// every other name in order of first mention.
 [[nodiscard]] inline trace parse_compact(std::string_view text, std::string_view source,
-                                         const std::vector<std::string>* fixed) {
-  std::vector<std::string> names = fixed ? *fixed : std::vector<std::string>{};
+                                         std::vector<std::string> names) {
   std::vector<std::vector<std::size_t>> steps(1);
-  std::size_t i = 0, line = 1, line_start = 0;
+  std::size_t i = 0;
   const auto fail = [&](std::size_t at, std::string_view why) {
-    throw trace_error::create(source, line, at - line_start + 1, why);
+    const std::size_t line_start = at == 0 ? 0 : text.rfind('\n', at - 1) + 1;  // npos + 1 == 0
+    const auto line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n'));
+    throw trace_error::create(source, line + 1, at - line_start + 1, why);
   };
   const auto skip_space = [&] {
-    for (; i < text.size(); ++i) {
-      if (text[i] == '\n') ++line, line_start = i + 1;
-      else if (!is_blank(text[i])) break;
-    }
+    while (i < text.size() && (text[i] == '\n' || is_blank(text[i]))) ++i;
   };
   skip_space();
   if (i == text.size()) fail(i, "empty trace (an empty trace has no verdict)");
@@ -223,27 +206,20 @@ namespace detail {
       const std::size_t begin = i;
       std::string name;
       if (text[i] == '"') {
-        for (++i;; ++i) {
-          if (i >= text.size() || text[i] == '\n') fail(begin, "unterminated quoted proposition");
-          if (text[i] == '"') break;
-          if (text[i] == '\\' && i + 1 < text.size() && (text[i + 1] == '"' || text[i + 1] == '\\'))
-            ++i;
-          name += text[i];
-        }
-        ++i;
-        if (name.empty()) fail(begin, "empty quoted proposition");
+        quoted_name q = read_quoted_name(text, i);
+        if (!q.error.empty()) fail(q.error_at, q.error);
+        name = std::move(q.name);
+        i = q.end;
       } else if (is_atom_start(text[i])) {
-        while (i < text.size() && is_atom_char(text[i])) ++i;
+        i = bare_atom_end(text, i);
         name = std::string(text.substr(begin, i - begin));
       } else {
         fail(i, "expected a proposition name, found " +
                     describe_byte(static_cast<unsigned char>(text[i])));
       }
-      std::size_t index = std::find(names.begin(), names.end(), name) - names.begin();
-      if (index == names.size()) {
-        if (fixed) fail(begin, "proposition '" + name + "' is not one of " + join_names(names));
-        names.push_back(name);
-      }
+      const auto index = static_cast<std::size_t>(std::find(names.begin(), names.end(), name) -
+                                                  names.begin());
+      if (index == names.size()) names.push_back(std::move(name));
       steps.back().push_back(index);
       skip_space();
       expect_name = i < text.size() && text[i] == ',';
@@ -273,19 +249,21 @@ namespace detail {
 
 // Compact notation: steps separated by ';', the true propositions of a step separated by ','
 // ("a,b;;c" is three steps: {a,b}, {}, {c}). A step may be wrapped in braces, so "{}" is a
-// one-step trace where nothing holds. Names are bare identifiers or double-quoted strings.
-// The propositions are the names mentioned, in order of first mention.
+// one-step trace where nothing holds. Names are written as in formulas: bare atoms or
+// double-quoted strings. The propositions are the names mentioned, in order of first mention.
 [[nodiscard]] inline trace parse_trace_string(std::string_view text) {
-  return detail::parse_compact(text, "<trace>", nullptr);
+  return detail::parse_compact(text, "<trace>", {});
 }
 
-// The same, over a fixed proposition list: a name outside it is an error (typos cannot slip
-// through as a new, always-false proposition). `source` names the input in error messages.
+// The same, with `propositions` first: they are part of the trace even where no step names
+// them (false throughout), so a formula over them can be evaluated on it. Other names are
+// accepted too and follow in order of first mention — a recorded run carries more signals than
+// one formula reads. `source` names the input in error messages.
 [[nodiscard]] inline trace parse_trace_string(std::string_view text,
                                               const std::vector<std::string>& propositions,
                                               std::string_view source = "<trace>") {
   detail::check_propositions(propositions);
-  return detail::parse_compact(text, source, &propositions);
+  return detail::parse_compact(text, source, propositions);
 }
 
 // The trace in compact notation (braced steps), the inverse of parse_trace_string.

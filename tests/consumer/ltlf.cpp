@@ -1,10 +1,6 @@
-// Uses ltldiff from outside. The unused variable below would fail the build if ltldiff
+// Uses the LTLf core from outside. The unused variable below would fail the build if ltldiff
 // pushed its own -Wall -Werror onto consumers.
-#ifdef LTLDIFF_CONSUMER_EVERYTHING
-#include <ltldiff/ltldiff.hpp>
-#else
 #include <ltldiff/ltlf.hpp>
-#endif
 
 #include <iostream>
 

@@ -1,18 +1,17 @@
-// ltldiff generate.
-#include <charconv>
+// ltldiff generate: an LTLf specification from a task description, by a language model.
 #include <fstream>
 #include <functional>
-#include <memory>
 #include <iostream>
+#include <memory>
 
-#include "commands.hpp"
-#include "ltldiff/spec.hpp"
+#include "../command.hpp"
+#include "ltldiff/spec/generate.hpp"
+#include "ltldiff/spec/replay_model.hpp"
 #if LTLDIFF_HAVE_HTTP
 #include "ltldiff/spec/chat_model.hpp"
 #endif
 
 namespace ltldiff::cli {
-
 namespace {
 
 using model_fn = std::function<std::string(std::string_view, std::string_view)>;
@@ -40,9 +39,7 @@ model_fn make_model(const std::optional<std::string>& replay, const std::optiona
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
-}  // namespace
-
-int run_generate(args& a) {
+int run(args& a) {
   const auto task_file = a.option("--task-file");
   const auto replay = a.option("--replay");
   const auto url = a.option("--endpoint");
@@ -53,22 +50,17 @@ int run_generate(args& a) {
   (void)a.positionals(0, 0);
   if (!task_file) throw usage_error("missing --task-file FILE");
   spec::generate_options o;
-  if (k_text) {
-    const char* end = k_text->data() + k_text->size();
-    const auto [p, ec] = std::from_chars(k_text->data(), end, o.k);
-    if (ec != std::errc() || p != end || o.k == 0 || o.k > 100)
-      throw usage_error("-k must be a whole number from 1 to 100, not '" + *k_text + "'");
-  }
-  const std::string description = read_file(*task_file);
+  if (k_text) o.k = parse_number<std::size_t>(*k_text, "-k", 1, 100);
+  const std::string description = read_input(*task_file, "task file");
   model_fn model = make_model(replay, url, model_name);
   if (record) {
     auto rec = std::make_shared<spec::recording_model<model_fn>>(model, *record);
     model = [rec](std::string_view s, std::string_view u) { return (*rec)(s, u); };
   }
   o.on_candidate = [&](const spec::candidate& c) {
-    std::cerr << "candidate " << c.index << '/' << o.k << ": " << spec::to_string(c.status)
-              << std::string(10 - spec::to_string(c.status).size(), ' ')
-              << (c.status == spec::candidate_status::kept ? c.written : first_line(c.reason))
+    const bool kept = c.status == spec::candidate_status::kept;
+    std::cerr << "candidate " << c.index << '/' << o.k << ": "
+              << padded(spec::to_string(c.status), 10) << (kept ? c.written : first_line(c.reason))
               << '\n';
   };
   spec::generation_result r = spec::generate_spec(description, model, o);
@@ -88,5 +80,27 @@ int run_generate(args& a) {
   }
   return 0;
 }
+
+}  // namespace
+
+const command generate_command{
+    "generate", "an LTLf specification from a task description, by a language model",
+    "usage: ltldiff generate --task-file T.txt (--endpoint URL --model NAME | --replay FILE)\n"
+    "                        [-k 10] [--out spec.json] [--record FILE]\n"
+    "\n"
+    "Asks the model k times with the paper's prompt, validates each answer, lets the model\n"
+    "re-examine the distinct valid ones (or falls back to the largest group of equivalent\n"
+    "candidates) and prints the chosen {task, propositions, ltl_formula} JSON. One line per\n"
+    "candidate goes to standard error.\n"
+    "  --task-file T   the task description (Task:, Agent:, description, Target Condition:)\n"
+    "  --endpoint URL  an OpenAI-compatible server (default LTLDIFF_LLM_BASE_URL); the API key\n"
+    "                  comes from LTLDIFF_LLM_API_KEY\n"
+    "  --model NAME    the model to ask (default LTLDIFF_LLM_MODEL)\n"
+    "  --replay FILE   answer from recorded answers (JSON Lines) instead of a server\n"
+    "  --record FILE   append every question and answer to FILE, for --replay later\n"
+    "  -k N            candidates to ask for (default 10)\n"
+    "  --out FILE      write the specification to FILE instead of standard output\n"
+    "Exit status: 0 a specification was chosen, 2 none was valid or an error.\n",
+    run};
 
 }  // namespace ltldiff::cli
