@@ -19,7 +19,8 @@ option(LTLDIFF_INSTALL "Generate the install target" ${LTLDIFF_MAIN_PROJECT})
 
 include(GNUInstallDirs)
 
-# One INTERFACE target per module, each with only its own dependencies (docs/cmake.md):
+# One INTERFACE target per module, each with only its own dependencies (README, "Using it
+# from CMake"):
 #   ltldiff::ltlf        the LTLf core                      standard library only
 #   ltldiff::spec        task specifications, the generator  + nlohmann_json
 #   ltldiff::nn          the MLP, optimisers, safetensors     Eigen

@@ -1,7 +1,5 @@
 #include "args.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <iostream>
 #include <iterator>
 #include <sstream>
@@ -86,30 +84,6 @@ ltlf::trace read_trace(const formula_input& in, const std::vector<std::string>& 
   return ltlf::parse_trace_csv(in.data_text(), input_name(in.data_path()));
 }
 
-template <class T>
-  requires std::integral<T> || std::floating_point<T>
-T parse_number(std::string_view text, std::string_view option, T min, T max) {
-  T v{};
-  const char* end = text.data() + text.size();
-  const auto [p, ec] = std::from_chars(text.data(), end, v);
-  bool ok = !text.empty() && ec == std::errc() && p == end && v >= min && v <= max;
-  if constexpr (std::floating_point<T>) ok = ok && !std::isnan(v);
-  if (ok) return v;
-  std::string m(option);
-  m += std::floating_point<T> ? " must be a number" : " must be a whole number";
-  const bool bounded_below = min != std::numeric_limits<T>::lowest();
-  const bool bounded_above = max != std::numeric_limits<T>::max();
-  const auto str = [](T x) { return format_number(static_cast<double>(x)); };
-  if (bounded_below && bounded_above) m += " from " + str(min) + " to " + str(max);
-  else if (bounded_below) m += " ≥ " + str(min);
-  else if (bounded_above) m += " ≤ " + str(max);
-  throw usage_error(m + ", not '" + std::string(text) + "'");
-}
-
-template double parse_number<double>(std::string_view, std::string_view, double, double);
-template std::size_t parse_number<std::size_t>(std::string_view, std::string_view, std::size_t,
-                                               std::size_t);
-
 void append_csv_field(std::string& out, std::string_view name) {
   const bool plain = name.find_first_of(",\"\r\n") == std::string_view::npos &&
                      (name.empty() || (name.front() != ' ' && name.back() != ' '));
@@ -120,16 +94,6 @@ void append_csv_field(std::string& out, std::string_view name) {
   out += '"';
   for (char c : name) out += c == '"' ? std::string_view("\"\"") : std::string_view(&c, 1);
   out += '"';
-}
-
-std::string format_number(double v) {
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
-
-std::string format_number(float v) {
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
 }
 
 std::string padded(std::string_view text, std::size_t width) {

@@ -3,7 +3,6 @@
 // and column padding.
 #pragma once
 
-#include <concepts>
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "ltldiff/error.hpp"
+#include "number.hpp"
 #include "ltldiff/ltlf/trace.hpp"
 
 namespace ltldiff::cli {
@@ -82,16 +82,17 @@ ltlf::trace read_trace(const formula_input& in, const std::vector<std::string>& 
 
 // `text` as a number of type T within [min, max]; otherwise usage_error naming `option`
 // ("-k must be a whole number from 1 to 100, not 'ten'").
-template <class T>
-  requires std::integral<T> || std::floating_point<T>
+template <tools::number T>
 T parse_number(std::string_view text, std::string_view option,
-               T min = std::numeric_limits<T>::lowest(), T max = std::numeric_limits<T>::max());
+               T min = std::numeric_limits<T>::lowest(), T max = std::numeric_limits<T>::max()) {
+  if (const std::optional<T> v = tools::parse_number(text, min, max)) return *v;
+  throw usage_error(std::string(option) + " must be " + tools::describe_number(min, max) +
+                    ", not '" + std::string(text) + "'");
+}
+using tools::format_number;
 
 // `name` as one CSV field (quoted when it holds a comma, a quote, a line break or edge spaces).
 void append_csv_field(std::string& out, std::string_view name);
-// A number in the shortest form that reads back to the same value of its type.
-std::string format_number(double v);
-std::string format_number(float v);
 
 // `text` followed by spaces up to `width` columns, and at least one.
 std::string padded(std::string_view text, std::size_t width);
