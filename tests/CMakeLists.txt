@@ -18,7 +18,7 @@ ltldiff_add_tests(ltlf_tests
   ltlf/instantiations.cpp ltlf/op.cpp ltlf/formula.cpp ltlf/parse.cpp ltlf/print.cpp
   ltlf/trace.cpp ltlf/read_trace.cpp ltlf/program.cpp ltlf/naive.cpp ltlf/evaluate.cpp
   ltlf/paper_formulas.cpp ltlf/rewrite.cpp ltlf/embedding.cpp ltlf/robustness.cpp
-  ltlf/dfa.cpp ltlf/monitor.cpp)
+  ltlf/dfa.cpp ltlf/monitor.cpp ltlf/transform.cpp)
 
 ltldiff_add_tests(spec_tests spec/spec.cpp ltlf/lint.cpp spec/extract.cpp spec/generate.cpp spec/replay_model.cpp)
 if(LTLDIFF_HAVE_HTTP)
@@ -37,16 +37,21 @@ target_include_directories(diffusion_tests PRIVATE ${PROJECT_SOURCE_DIR}/example
 add_subdirectory(cli)
 
 # The package seen from outside: a consumer project built against an installed copy
-# (find_package) and against the source tree (add_subdirectory).
+# (find_package) and against the source tree (add_subdirectory); see consumer/CMakeLists.txt.
+function(ltldiff_consumer_test mode uses)
+  set(name consumer_${mode}_${uses})
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DUSES=${uses}
+    -DLTLDIFF_BUILD=${PROJECT_BINARY_DIR} -DLTLDIFF_SOURCE=${PROJECT_SOURCE_DIR}
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name} -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS consumer)
+endfunction()
 if(LTLDIFF_INSTALL)
-  add_test(NAME consumer_find_package COMMAND ${CMAKE_COMMAND} -DMODE=find_package
-    -DLTLDIFF_BUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-fp
-    -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR}
-    -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-  set_tests_properties(consumer_find_package PROPERTIES LABELS consumer)
+  foreach(uses ltlf learning all)
+    ltldiff_consumer_test(find_package ${uses})
+  endforeach()
 endif()
-add_test(NAME consumer_add_subdirectory COMMAND ${CMAKE_COMMAND} -DMODE=add_subdirectory
-  -DLTLDIFF_SOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-as
-  -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR}
-  -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-set_tests_properties(consumer_add_subdirectory PROPERTIES LABELS consumer)
+foreach(uses ltlf all)
+  ltldiff_consumer_test(add_subdirectory ${uses})
+endforeach()

@@ -1,4 +1,5 @@
-// ltldiff/ltlf.hpp — the LTLf module: formulas, parsing, printing, traces, evaluation.
+// ltldiff/ltlf.hpp — the LTLf module: formulas, transforms, parsing, printing, traces,
+// evaluation, automata.
 #pragma once
 
 #include "ltldiff/error.hpp"
@@ -18,3 +19,4 @@
 #include "ltldiff/ltlf/robustness.hpp"
 #include "ltldiff/ltlf/signals.hpp"
 #include "ltldiff/ltlf/trace.hpp"
+#include "ltldiff/ltlf/transform.hpp"

@@ -139,3 +139,41 @@ TEST_CASE("automaton limits are errors", "[ltlf][dfa]") {
   CHECK_THROWS_WITH(to_dfa(s, parse(s, "a U b"), {"a"}),
                     "formula proposition 'b' is not among the alphabet's propositions [a]");
 }
+
+TEST_CASE("automata over one alphabet share its guards and can be compared", "[ltlf][dfa][alphabet]") {
+  formula_store s;
+  const alphabet sigma({"a", "b"});
+  CHECK(sigma.atoms() == std::vector<std::string>{"a", "b"});
+  const dfa f = to_dfa(s, parse(s, "F a"), sigma);
+  const dfa g = to_dfa(s, parse(s, "!G !a"), sigma);
+  CHECK(f.alphabet() == sigma);
+  CHECK(f.atoms() == sigma.atoms());  // b is in the alphabet though F a never reads it
+  CHECK(compare(f, g).equivalent);
+  // Guards are the alphabet's: the same function is the same guard in both automata.
+  for (const auto& e : f.edges(0)) {
+    CHECK(f.guard_string(e.on) == sigma.to_string(e.on));
+    CHECK(sigma.holds(e.on, sigma.example(e.on)));
+  }
+  CHECK(f.edges(0).size() == g.edges(0).size());
+  for (std::size_t k = 0; k < f.edges(0).size(); ++k) CHECK(f.edges(0)[k].on == g.edges(0)[k].on);
+  // A copy of the handle is the same alphabet; equal atom lists alone are not.
+  const alphabet copy = sigma;
+  CHECK(copy == sigma);
+  const alphabet other({"a", "b"});
+  CHECK_FALSE(other == sigma);
+  CHECK_THROWS_WITH((void)compare(f, to_dfa(s, parse(s, "F a"), other)),
+                    "ltlf: compare() needs automata built over one alphabet and guard manager");
+  CHECK_THROWS_WITH((void)compare(f, to_dfa(s, parse(s, "F a"))),
+                    "ltlf: compare() needs automata built over one alphabet and guard manager");
+}
+
+TEST_CASE("alphabet limits are errors", "[ltlf][dfa][alphabet]") {
+  std::vector<std::string> many;
+  for (int i = 0; i < 65; ++i) many.push_back(std::string("p").append(std::to_string(i)));
+  CHECK_THROWS_WITH(alphabet(many), "ltlf: a DFA alphabet has at most 64 propositions");
+  many.pop_back();
+  CHECK(alphabet(many).size() == 64);
+  formula_store s;
+  CHECK_THROWS_WITH((void)to_dfa(s, parse(s, "a U b"), alphabet({"a"})),
+                    "formula proposition 'b' is not among the alphabet's propositions [a]");
+}

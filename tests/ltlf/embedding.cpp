@@ -51,6 +51,20 @@ TEST_CASE("& and | chains embed the same however they are grouped", "[ltlf][embe
   CHECK(z("a & (b | c)") != z("a & b | c"));
 }
 
+TEST_CASE("a chain shared in the DAG embeds in time linear in its unique nodes",
+          "[ltlf][embedding]") {
+  // c_0 = F a, c_{k+1} = c_k & c_k: 2^60 flattened operands over 61 unique subformulas. Every
+  // operand is F a, so the mean is its embedding: [one-hot(&) ‖ one-hot(F) ‖ 1 0].
+  formula_store s;
+  formula c = parse(s, "F a");
+  for (int k = 0; k < 60; ++k) c = s.make(op::and_, c, c);
+  std::vector<double> want(128, 0.0);
+  want[4] = 1;   // &
+  want[8] = 1;   // F
+  want[16] = 1;  // a
+  CHECK(embed<double>(s, c, {"a", "b"}) == want);
+}
+
 TEST_CASE("operators outside the eight embed as their rewriting", "[ltlf][embedding]") {
   formula_store s;
   const std::vector<std::string> props{"a", "b"};

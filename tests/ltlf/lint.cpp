@@ -25,6 +25,17 @@ TEST_CASE("unsatisfiable formulas: a minimal conflict, and the X-as-WX check", "
   CHECK(x.to_string().find("reading X as WX makes it satisfiable") != std::string::npos);
 }
 
+TEST_CASE("the X-as-WX check weakens nested X too", "[ltlf][lint]") {
+  // a & F !a forces two steps; then G X(c & X d) needs the inner X weak at the second to last step.
+  formula_store s;
+  const lint_report r = lint(s, parse(s, "a & F !a & G X(c & X d)"));
+  CHECK(r.unsatisfiable);
+  CHECK(r.weak_next_repairs);
+  REQUIRE(r.weak_next_witness);
+  CHECK(holds(s, parse(s, "a & F !a & G WX(c & WX d)"), *r.weak_next_witness));
+  CHECK(lint(s, parse(s, "a & F !a & G WX(c & X d)")).unsatisfiable);  // outer X alone: no repair
+}
+
 TEST_CASE("valid formulas and witnesses", "[ltlf][lint]") {
   formula_store s;
   const lint_report v = lint(s, parse(s, "F a | G !a"));

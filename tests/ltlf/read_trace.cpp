@@ -1,5 +1,8 @@
 #include "ltldiff/ltlf/read_trace.hpp"
 
+#include <cstdio>
+#include <fstream>
+
 #include <catch2/catch.hpp>
 
 using namespace ltldiff::ltlf;
@@ -52,6 +55,23 @@ TEST_CASE("CSV errors name source, line and column", "[ltlf][read_trace]") {
 TEST_CASE("a trace file that cannot be opened is an error naming it", "[ltlf][read_trace]") {
   CHECK_THROWS_WITH(read_trace_csv_file("/nonexistent/t.csv"),
                     "cannot open trace file '/nonexistent/t.csv': No such file or directory");
+  CHECK_THROWS_WITH(read_trace_csv_file("/"), "cannot open trace file '/': Is a directory");
+}
+
+TEST_CASE("a trace file is read whole, past any buffer size", "[ltlf][read_trace]") {
+  // 200,000 steps: larger than the reader's 64 kB chunk, so several reads are joined.
+  const std::string path = "ltldiff_read_trace_test.csv";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "a,b\n";
+    for (int t = 0; t < 200000; ++t) out << (t % 3 == 0 ? "1,0\n" : "0,1\n");
+  }
+  const trace tr = read_trace_csv_file(path);
+  std::remove(path.c_str());
+  REQUIRE(tr.length() == 200000);
+  CHECK(tr.get(0, 199998));
+  CHECK(tr.get(1, 199999));
+  CHECK_FALSE(tr.get(0, 199999));
 }
 
 TEST_CASE("compact notation: ';' between steps, ',' between true atoms", "[ltlf][read_trace]") {

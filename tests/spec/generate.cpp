@@ -169,6 +169,26 @@ TEST_CASE("no valid candidate gives no specification and the reasons", "[spec][g
   CHECK(r.report.candidates[1].reason.find("has no temporal operator") != std::string::npos);
 }
 
+TEST_CASE("a candidate's rejection is a reason, not an exception", "[spec][generate]") {
+  const auto no_json = detail::examine_candidate("nothing", 1, {});
+  CHECK_FALSE(no_json.spec);
+  CHECK(no_json.rejection == extract_json_object("nothing").reason);
+  const auto undeclared = detail::examine_candidate(spec_json("F p3"), 4, {});
+  CHECK_FALSE(undeclared.spec);
+  CHECK(undeclared.rejection.starts_with("candidate 4:1:"));  // the validation message, verbatim
+  const auto ok = detail::examine_candidate(spec_json("F p1 & F p2"), 1, {});
+  REQUIRE(ok.spec);
+  CHECK(ok.rejection.empty());
+  scripted_model m;
+  m.answers = {"nothing", "THROW"};
+  generate_options o;
+  o.k = 2;
+  const generation_result r = generate_spec("Task: Lift", m, o);
+  CHECK(r.report.candidates[0].reason == no_json.rejection);
+  CHECK(r.report.candidates[1].reason == "the model call failed: connection refused");
+  CHECK(r.report.candidates[1].status == candidate_status::rejected);
+}
+
 TEST_CASE("the prompts are the paper's", "[spec][prompt]") {
   CHECK(paper_system_prompt.starts_with("You are an expert in robotics and formal methods.\n"));
   CHECK(paper_system_prompt.find("- Use ! for negation.\n") != std::string_view::npos);

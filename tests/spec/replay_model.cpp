@@ -42,7 +42,8 @@ TEST_CASE("malformed replay files are errors naming the line", "[spec][replay]")
   CHECK_THROWS_AS(replay_model(broken), ltldiff::error);
   const std::string huge = temp_file("replay6.jsonl", "{\"answer\": \"x\", \"n\": 1e99999}\n");
   CHECK_THROWS_WITH(replay_model(huge), Catch::StartsWith("replay file '" + huge + "', line 1: not JSON"));
-  CHECK_THROWS_WITH(replay_model("/nonexistent/r.jsonl"), "cannot open replay file '/nonexistent/r.jsonl'");
+  CHECK_THROWS_WITH(replay_model("/nonexistent/r.jsonl"),
+                    "cannot open replay file '/nonexistent/r.jsonl': No such file or directory");
 }
 
 TEST_CASE("a recording replays to the same answers", "[spec][replay]") {

@@ -1,5 +1,6 @@
-// ltldiff/ltlf/dfa.hpp — LTLf → minimal DFA with propositional guards, and what it decides:
-// acceptance, emptiness, validity, shortest witnesses, equivalence. Method: docs/dfa.md.
+// ltldiff/ltlf/dfa.hpp — LTLf → minimal DFA with propositional guards over an alphabet, and
+// what it decides: acceptance, emptiness, validity, shortest witnesses, equivalence. Method:
+// docs/dfa.md.
 #pragma once
 
 #include <algorithm>
@@ -22,13 +23,71 @@
 
 namespace ltldiff::ltlf {
 
-// A complete DFA over letters = sets of true atoms (bit i of a letter is atoms()[i]).
-// Invariants: state 0 is initial and not accepting (an empty trace has no verdict); the
-// guards leaving a state partition the alphabet; the automaton is minimal and every state
-// reachable. It accepts exactly the non-empty finite traces that satisfy its formula.
+class alphabet;
+
+namespace detail {
+struct alphabet_access;
+struct dfa_access;
+}  // namespace detail
+
+// What automata read: an ordered list of at most 64 atom names (bit i of a letter is
+// atoms()[i]) and the store of the guards over them — the propositional functions DFA edges
+// carry (reduced ordered BDDs). A handle: copies share one guard store, and only automata
+// built over one alphabet (this handle or a copy) can be compared. Building an automaton adds
+// guards to the shared store, so an alphabet and its automata belong to one thread at a time.
+class alphabet {
+ public:
+  // Names one guard of this alphabet; equal functions are equal guards.
+  using guard = std::uint32_t;
+
+  // Throws ltldiff::error for more than 64 atoms.
+  explicit alphabet(std::vector<std::string> atoms) {
+    if (atoms.size() > 64) throw error("ltlf: a DFA alphabet has at most 64 propositions");
+    shared_ = std::make_shared<shared>();
+    shared_->atoms = std::move(atoms);
+  }
+
+  [[nodiscard]] const std::vector<std::string>& atoms() const noexcept { return shared_->atoms; }
+  [[nodiscard]] std::size_t size() const noexcept { return shared_->atoms.size(); }
+  // Does the letter satisfy the guard?
+  [[nodiscard]] bool holds(guard g, std::uint64_t letter) const noexcept {
+    return shared_->bdd.eval(g, letter);
+  }
+  // A letter satisfying g (g must not be false), with as few atoms true as its BDD path allows.
+  [[nodiscard]] std::uint64_t example(guard g) const noexcept { return shared_->bdd.any_sat(g); }
+  // Disjunction of cubes over the atom names, e.g. "a & !b | c"; "true", "false".
+  [[nodiscard]] std::string to_string(guard g) const { return shared_->bdd.to_string(g, shared_->atoms); }
+  // Guard-store nodes so far (grows with every automaton built over the alphabet).
+  [[nodiscard]] std::size_t guard_nodes() const noexcept { return shared_->bdd.size(); }
+
+  // The same alphabet: copies of one handle (equal atom lists alone are not enough).
+  friend bool operator==(const alphabet& a, const alphabet& b) noexcept {
+    return a.shared_ == b.shared_;
+  }
+
+ private:
+  friend struct detail::alphabet_access;
+  struct shared {
+    std::vector<std::string> atoms;
+    detail::bdd_manager bdd;
+  };
+  std::shared_ptr<shared> shared_;
+};
+
+namespace detail {
+struct alphabet_access {
+  // The guard store is shared by every copy of the handle, hence mutable through a const one.
+  [[nodiscard]] static bdd_manager& bdd(const alphabet& a) noexcept { return a.shared_->bdd; }
+};
+}  // namespace detail
+
+// A complete DFA over the letters of its alphabet. Invariants: state 0 is initial and not
+// accepting (an empty trace has no verdict); the guards leaving a state partition the alphabet;
+// the automaton is minimal and every state reachable. It accepts exactly the non-empty finite
+// traces that satisfy its formula. Built by to_dfa().
 class dfa {
  public:
-  using guard = detail::bdd_manager::id;
+  using guard = ltlf::alphabet::guard;
   struct edge {
     guard on;
     std::size_t target;
@@ -37,30 +96,29 @@ class dfa {
   [[nodiscard]] std::size_t size() const noexcept { return accepting_.size(); }
   [[nodiscard]] bool accepting(std::size_t s) const noexcept { return accepting_[s]; }
   [[nodiscard]] const std::vector<edge>& edges(std::size_t s) const noexcept { return edges_[s]; }
-  [[nodiscard]] const std::vector<std::string>& atoms() const noexcept { return atoms_; }
+  [[nodiscard]] const std::vector<std::string>& atoms() const noexcept { return sigma_.atoms(); }
   [[nodiscard]] std::size_t edge_count() const noexcept {
     std::size_t n = 0;
     for (const auto& e : edges_) n += e.size();
     return n;
   }
-  [[nodiscard]] const detail::bdd_manager& guards() const noexcept { return *bdd_; }
-  [[nodiscard]] std::string guard_string(guard g) const { return bdd_->to_string(g, atoms_); }
+  // The alphabet the automaton reads and its guards live in.
+  [[nodiscard]] const ltlf::alphabet& alphabet() const noexcept { return sigma_; }
+  [[nodiscard]] std::string guard_string(guard g) const { return sigma_.to_string(g); }
 
   [[nodiscard]] std::size_t next(std::size_t s, std::uint64_t letter) const noexcept {
     for (const edge& e : edges_[s])
-      if (bdd_->eval(e.on, letter)) return e.target;
+      if (sigma_.holds(e.on, letter)) return e.target;
     return s;  // unreachable: the guards partition the alphabet
   }
 
   // The letter of step t of a trace (columns matched by name; a missing atom is an error).
   [[nodiscard]] std::vector<std::uint64_t> letters(const trace& tr) const {
+    const std::vector<std::size_t> columns = bind_columns(atoms(), tr.propositions());
     std::vector<std::uint64_t> out(tr.length(), 0);
-    for (std::size_t i = 0; i < atoms_.size(); ++i) {
-      const auto col = tr.find(atoms_[i]);
-      if (!col) throw detail::missing_proposition(atoms_[i], tr.propositions());
+    for (std::size_t i = 0; i < columns.size(); ++i)
       for (std::size_t t = 0; t < tr.length(); ++t)
-        if (tr.get(*col, t)) out[t] |= std::uint64_t{1} << i;
-    }
+        if (tr.get(columns[i], t)) out[t] |= std::uint64_t{1} << i;
     return out;
   }
 
@@ -86,12 +144,12 @@ class dfa {
       queue.pop_front();
       for (const edge& e : edges_[s]) {
         if (accepting_[e.target] == want) {
-          found = e.target, found_parent = s, found_letter = bdd_->any_sat(e.on);
+          found = e.target, found_parent = s, found_letter = sigma_.example(e.on);
           break;
         }
         if (!seen[e.target]) {
           seen[e.target] = true;
-          parent[e.target] = s, via[e.target] = bdd_->any_sat(e.on);
+          parent[e.target] = s, via[e.target] = sigma_.example(e.on);
           queue.push_back(e.target);
         }
       }
@@ -128,7 +186,7 @@ class dfa {
     std::size_t acc = 0;
     for (bool a : accepting_) acc += a;
     std::string s = std::to_string(size()) + " states (" + std::to_string(acc) + " accepting), " +
-                    std::to_string(edge_count()) + " edges over " + std::to_string(atoms_.size()) +
+                    std::to_string(edge_count()) + " edges over " + std::to_string(atoms().size()) +
                     " propositions\n";
     for (std::size_t i = 0; i < size(); ++i) {
       s += std::to_string(i) + (i == 0 ? " (initial)" : "") + (accepting_[i] ? " (accepting)" : "") + ":";
@@ -140,32 +198,36 @@ class dfa {
   }
 
   [[nodiscard]] trace make_trace(const std::vector<std::uint64_t>& word) const {
-    trace tr(atoms_, word.size());
+    trace tr(atoms(), word.size());
     for (std::size_t t = 0; t < word.size(); ++t)
-      for (std::size_t i = 0; i < atoms_.size(); ++i)
+      for (std::size_t i = 0; i < atoms().size(); ++i)
         if ((word[t] >> i) & 1u) tr.set(i, t);
     return tr;
   }
 
-  // Built by to_dfa.
-  dfa(std::vector<std::string> atoms, std::shared_ptr<detail::bdd_manager> bdd,
-      std::vector<bool> accepting, std::vector<std::vector<edge>> edges)
-      : atoms_(std::move(atoms)), bdd_(std::move(bdd)), accepting_(std::move(accepting)),
-        edges_(std::move(edges)) {}
-  [[nodiscard]] const std::shared_ptr<detail::bdd_manager>& bdd() const noexcept { return bdd_; }
-
  private:
-  std::vector<std::string> atoms_;
-  std::shared_ptr<detail::bdd_manager> bdd_;
+  friend struct detail::dfa_access;
+  dfa(ltlf::alphabet sigma, std::vector<bool> accepting, std::vector<std::vector<edge>> edges)
+      : sigma_(std::move(sigma)), accepting_(std::move(accepting)), edges_(std::move(edges)) {}
+
+  ltlf::alphabet sigma_;
   std::vector<bool> accepting_;
   std::vector<std::vector<edge>> edges_;
 };
 
 namespace detail {
 
+struct dfa_access {
+  [[nodiscard]] static dfa make(alphabet sigma, std::vector<bool> accepting,
+                                std::vector<std::vector<dfa::edge>> edges) {
+    return dfa(std::move(sigma), std::move(accepting), std::move(edges));
+  }
+};
+
 // Hopcroft's algorithm on the explicit alphabet of guard minterms, then guards rebuilt.
-inline dfa minimise(std::vector<std::string> atoms, std::shared_ptr<bdd_manager> bdd,
-                    const std::vector<bool>& accepting, const std::vector<std::vector<dfa::edge>>& edges) {
+inline dfa minimise(alphabet sigma, const std::vector<bool>& accepting,
+                    const std::vector<std::vector<dfa::edge>>& edges) {
+  bdd_manager* const bdd = &alphabet_access::bdd(sigma);
   const std::size_t n = accepting.size();
   // The coarsest partition of the alphabet that refines every guard.
   std::vector<bdd_manager::id> minterms{bdd_manager::one};
@@ -277,32 +339,23 @@ inline dfa minimise(std::vector<std::string> atoms, std::shared_ptr<bdd_manager>
     }
     for (const auto& [t, g] : by_target) out[i].push_back({g, t});
   }
-  return dfa(std::move(atoms), std::move(bdd), std::move(acc), std::move(out));
+  return dfa_access::make(std::move(sigma), std::move(acc), std::move(out));
 }
 
 }  // namespace detail
 
-// The minimal DFA of f. `atoms` is the alphabet (default: f's atoms, sorted); it must contain
-// every atom of f, at most 64. Pass the same `bdd` to automata you want to combine
-// (equivalence). Throws ltldiff::error for a formula deeper than 1000 or too many atoms.
+namespace detail {
+
+// to_dfa's construction; `used` are f's atoms. Depth already checked.
 template <class Atom>
-[[nodiscard]] dfa to_dfa(basic_formula_store<Atom>& store, formula f, std::vector<std::string> atoms = {},
-                         std::shared_ptr<detail::bdd_manager> bdd = nullptr) {
-  if (f.depth() > detail::automaton_max_depth)
-    throw error("ltlf: formula depth " + std::to_string(f.depth()) +
-                " exceeds the automaton construction's limit of " +
-                std::to_string(detail::automaton_max_depth));
-  const std::vector<std::string> used = program(store, f).atoms();
-  if (atoms.empty()) {
-    atoms = used;
-    std::sort(atoms.begin(), atoms.end());
-  }
-  if (atoms.size() > 64) throw error("ltlf: a DFA alphabet has at most 64 propositions");
-  if (!bdd) bdd = std::make_shared<detail::bdd_manager>();
+[[nodiscard]] dfa build_dfa(basic_formula_store<Atom>& store, formula f, const alphabet& sigma,
+                            const std::vector<std::string>& used) {
+  const std::vector<std::string>& atoms = sigma.atoms();
   for (const std::string& u : used)
     if (std::find(atoms.begin(), atoms.end(), u) == atoms.end())
-      throw detail::missing_proposition(u, atoms, "the alphabet's");
-  detail::progression<Atom> prog(store, detail::alphabet_vars(store, atoms));
+      throw missing_proposition(u, atoms, "the alphabet's");
+  bdd_manager* const bdd = &alphabet_access::bdd(sigma);
+  progression<Atom> prog(store, alphabet_vars(store, atoms));
   // States: (what the rest must satisfy, may the trace end here).
   std::map<std::pair<std::uint32_t, bool>, std::size_t> index;
   std::vector<std::pair<formula, bool>> states{{prog.canonical(prog.nnf(f)), false}};
@@ -321,7 +374,33 @@ template <class Atom>
   }
   std::vector<bool> accepting;
   for (const auto& st : states) accepting.push_back(st.second);
-  return detail::minimise(std::move(atoms), std::move(bdd), accepting, edges);
+  return minimise(sigma, accepting, edges);
+}
+
+}  // namespace detail
+
+// The minimal DFA of f over `sigma`, which must contain every atom of f. Build the automata you
+// want to compare over one alphabet. Throws ltldiff::error for a formula deeper than 1000,
+// proposition_error for an atom of f missing from sigma.
+template <class Atom>
+[[nodiscard]] dfa to_dfa(basic_formula_store<Atom>& store, formula f, const alphabet& sigma) {
+  detail::check_automaton_depth(f);
+  return detail::build_dfa(store, f, sigma, program(store, f).atoms());
+}
+
+// The minimal DFA of f over a fresh alphabet of `atoms` (empty: f's atoms, sorted), which must
+// contain every atom of f, at most 64. Throws as the overload above, and ltldiff::error for
+// too many atoms.
+template <class Atom>
+[[nodiscard]] dfa to_dfa(basic_formula_store<Atom>& store, formula f,
+                         std::vector<std::string> atoms = {}) {
+  detail::check_automaton_depth(f);
+  const std::vector<std::string> used = program(store, f).atoms();
+  if (atoms.empty()) {
+    atoms = used;
+    std::sort(atoms.begin(), atoms.end());
+  }
+  return detail::build_dfa(store, f, alphabet(std::move(atoms)), used);
 }
 
 struct equivalence {
@@ -330,12 +409,12 @@ struct equivalence {
   bool first_accepts = false;    // ... and whether it is the first formula
 };
 
-// Compares two automata over the same alphabet and guard manager (to_dfa with the same
-// `atoms` and `bdd`) by a breadth-first search of their product.
+// Compares two automata over one alphabet (to_dfa with the same `alphabet`) by a
+// breadth-first search of their product.
 [[nodiscard]] inline equivalence compare(const dfa& a, const dfa& b) {
-  if (a.atoms() != b.atoms() || a.bdd() != b.bdd())
+  if (a.alphabet() != b.alphabet())
     throw error("ltlf: compare() needs automata built over one alphabet and guard manager");
-  detail::bdd_manager* const bdd = a.bdd().get();
+  detail::bdd_manager* const bdd = &detail::alphabet_access::bdd(a.alphabet());
   std::map<std::pair<std::size_t, std::size_t>, std::pair<std::pair<std::size_t, std::size_t>, std::uint64_t>> parent;
   std::deque<std::pair<std::size_t, std::size_t>> queue{{0, 0}};
   parent[{0, 0}] = {{SIZE_MAX, SIZE_MAX}, 0};
@@ -371,8 +450,9 @@ template <class Atom>
   atoms.insert(atoms.end(), more.begin(), more.end());
   std::sort(atoms.begin(), atoms.end());
   atoms.erase(std::unique(atoms.begin(), atoms.end()), atoms.end());
-  auto bdd = std::make_shared<detail::bdd_manager>();
-  return compare(to_dfa(store, f, atoms, bdd), to_dfa(store, g, atoms, bdd));
+  detail::check_automaton_depth(f);  // before the alphabet's own check, as to_dfa orders them
+  const alphabet sigma(std::move(atoms));
+  return compare(to_dfa(store, f, sigma), to_dfa(store, g, sigma));
 }
 
 }  // namespace ltldiff::ltlf

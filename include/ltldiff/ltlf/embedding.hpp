@@ -9,6 +9,7 @@
 
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/formula.hpp"
+#include "ltldiff/ltlf/program.hpp"
 #include "ltldiff/ltlf/rewrite.hpp"
 #include "ltldiff/ltlf/trace.hpp"
 
@@ -20,7 +21,10 @@ namespace detail {
 
 // The formula rewritten into the paper's operators, its nodes bottom-up, and each node's
 // embedding length. & and | chains are one n-ary node: `inner` is the longest of the
-// flattened operands (a same-operator child contributes its own operands).
+// flattened operands (a same-operator child contributes its own operands). The chains are
+// folded over the DAG (each node's sum and count of flattened operands, memoised), not listed
+// with flatten(): a shared chain such as ((x & x) & (x & x)) & ... flattens to 2^k operands,
+// and the fold stays linear in the number of unique subformulas.
 struct embedding_plan {
   struct lengths {
     std::size_t dim = 0;    // length of h_v
@@ -79,10 +83,11 @@ template <class Scalar = float, class Atom>
                               " dimensions, more than the " + std::to_string(dim) +
                               " available",
                           needed, dim);
+  const auto column = detail::atom_columns(store, plan.root, propositions, "the task's");
   struct vectors {
     std::vector<Scalar> h;    // Eq. 4 / Eq. 5
     std::vector<Scalar> sum;  // & and |: sum of the flattened operands, zero-padded at the end
-    std::size_t count = 0;    // & and |: number of flattened operands
+    double count = 0;         // & and |: number of flattened operands (2^k for shared chains)
   };
   std::unordered_map<std::uint32_t, vectors> out;
   for (formula x : plan.nodes) {
@@ -90,11 +95,7 @@ template <class Scalar = float, class Atom>
     auto& n = out[x.id()];
     n.h.assign(len.dim, Scalar(0));
     if (x.is(op::atom)) {
-      const std::string name = store.atom_name(x);
-      std::size_t p = 0;
-      while (p < propositions.size() && propositions[p] != name) ++p;
-      if (p == propositions.size()) throw detail::missing_proposition(name, propositions, "the task's");
-      n.h[p] = Scalar(1);
+      n.h[column.at(x.atom_index())] = Scalar(1);  // Eq. 4
       continue;
     }
     n.h[static_cast<std::size_t>(paper_operator_index(x.kind()))] = Scalar(1);

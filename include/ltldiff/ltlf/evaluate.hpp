@@ -27,16 +27,15 @@ class evaluator {
   // Verdict at step 0: does the trace satisfy the formula? Throws proposition_error if the
   // formula names a proposition the trace lacks.
   [[nodiscard]] bool holds(const trace& tr) {
-    bind(tr.propositions());
-    return detail::run_bitparallel(program_.code(), columns_, tr, scratch_, next_, carry_,
-                                   nullptr);
+    return detail::run_bitparallel(program_.code(), binding_.columns(program_, tr.propositions()),
+                                   tr, scratch_, next_, carry_, nullptr);
   }
 
   // Verdict at every step t: does the suffix of the trace from t satisfy the formula?
   [[nodiscard]] std::vector<bool> holds_at_each_step(const trace& tr) {
-    bind(tr.propositions());
+    const auto& columns = binding_.columns(program_, tr.propositions());
     std::vector<detail::word> words;
-    (void)detail::run_bitparallel(program_.code(), columns_, tr, scratch_, next_, carry_, &words);
+    (void)detail::run_bitparallel(program_.code(), columns, tr, scratch_, next_, carry_, &words);
     std::vector<bool> out(tr.length());
     for (std::size_t t = 0; t < out.size(); ++t)
       out[t] = (words[t / detail::word_bits] & detail::step_bit(t)) != 0;
@@ -45,24 +44,15 @@ class evaluator {
 
   // Verdict at step 0 of every trace of the batch, indexed like the batch's lanes.
   [[nodiscard]] std::vector<bool> holds(const trace_batch& batch) {
-    bind(batch.propositions());
-    return detail::run_batch(program_.code(), columns_, batch, scratch_, next_, carry_);
+    return detail::run_batch(program_.code(), binding_.columns(program_, batch.propositions()),
+                             batch, scratch_, next_, carry_);
   }
 
   [[nodiscard]] const program& code() const noexcept { return program_; }
 
  private:
-  void bind(const std::vector<std::string>& propositions) {
-    if (bound_ && propositions == bound_propositions_) return;
-    columns_ = program_.bind(propositions);
-    bound_propositions_ = propositions;
-    bound_ = true;
-  }
-
   program program_;
-  bool bound_ = false;
-  std::vector<std::string> bound_propositions_;
-  std::vector<std::size_t> columns_;
+  detail::binding_cache binding_;
   std::vector<detail::word> scratch_, next_, carry_;
 };
 

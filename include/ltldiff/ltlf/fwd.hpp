@@ -15,5 +15,7 @@ class trace;
 class trace_batch;
 class program;
 class evaluator;
+class alphabet;
+class dfa;
 
 }  // namespace ltldiff::ltlf

@@ -3,14 +3,15 @@
 // unused propositions, vacuous subformula occurrences; witnesses for the rest.
 #pragma once
 
-#include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "ltldiff/ltlf/dfa.hpp"
 #include "ltldiff/ltlf/print.hpp"
 #include "ltldiff/ltlf/read_trace.hpp"
+#include "ltldiff/ltlf/transform.hpp"
 
 namespace ltldiff::ltlf {
 
@@ -62,22 +63,6 @@ struct lint_report {
 
 namespace detail {
 
-// f with every node for which `swap` returns a formula replaced by it (bottom-up rebuild).
-template <class Atom>
-formula rebuild(basic_formula_store<Atom>& store, formula f, const std::function<formula(formula)>& swap) {
-  std::unordered_map<std::uint32_t, formula> done;
-  for (formula g : subformulas(f)) {
-    formula r = swap(g);
-    if (!r) {
-      if (g.arity() == 1) r = store.make(g.kind(), done.at(g[0].id()));
-      else if (g.arity() == 2) r = store.make(g.kind(), done.at(g[0].id()), done.at(g[1].id()));
-      else r = g;
-    }
-    done.emplace(g.id(), r);
-  }
-  return done.at(f.id());
-}
-
 // f with the occurrence at pre-order position `target` replaced by `by` (one occurrence, not
 // every occurrence of a shared node). Recursive: f is at most automaton_max_depth deep.
 template <class Atom>
@@ -105,37 +90,29 @@ template <class Atom>
   for (const auto& d : declared)
     if (std::find(used.begin(), used.end(), d) == used.end()) r.unused_propositions.push_back(d);
   std::sort(atoms.begin(), atoms.end());
-  auto bdd = std::make_shared<detail::bdd_manager>();
-  const dfa d = to_dfa(store, f, atoms, bdd);
+  detail::check_automaton_depth(f);  // before the alphabet's own check, as to_dfa orders them
+  const alphabet sigma(std::move(atoms));  // shared, so that compare() applies
+  const dfa d = to_dfa(store, f, sigma);
   r.witness = d.shortest(true);
   r.counterexample = d.shortest(false);
   r.unsatisfiable = !r.witness;
   r.valid = !r.counterexample;
   if (r.unsatisfiable) {
     // Deletion-based minimal unsatisfiable subset of the top-level conjuncts.
-    std::vector<formula> conjuncts, stack{f};
-    while (!stack.empty()) {
-      const formula g = stack.back();
-      stack.pop_back();
-      if (g.is(op::and_)) stack.push_back(g[1]), stack.push_back(g[0]);
-      else conjuncts.push_back(g);
-    }
-    const auto conj_of = [&](const std::vector<formula>& xs) {
-      formula c = store.constant(true);
-      for (std::size_t i = 0; i < xs.size(); ++i) c = i ? store.make(op::and_, c, xs[i]) : xs[i];
-      return c;
-    };
-    for (std::size_t i = 0; i < conjuncts.size() && conjuncts.size() > 1;) {
-      std::vector<formula> without = conjuncts;
+    std::vector<formula> kept = conjuncts(f);
+    for (std::size_t i = 0; i < kept.size() && kept.size() > 1;) {
+      std::vector<formula> without = kept;
       without.erase(without.begin() + static_cast<long>(i));
-      if (to_dfa(store, conj_of(without), atoms, bdd).empty()) conjuncts = std::move(without);
+      if (to_dfa(store, make_and(store, std::span<const formula>(without)), sigma).empty())
+        kept = std::move(without);
       else ++i;
     }
-    for (formula c : conjuncts) r.conflict.push_back(to_string(store, c));
-    const formula weak = detail::rebuild<Atom>(store, f, [&](formula g) {
-      return g.is(op::next) ? store.make(op::weak_next, g[0]) : formula{};
+    for (formula c : kept) r.conflict.push_back(to_string(store, c));
+    // Every X read as WX, nested ones included; only the new nodes are built.
+    const formula weak = transform_operands(f, [&](formula g, formula a, formula b) {
+      return g.is(op::next) ? store.make(op::weak_next, a) : with_operands(store, g, a, b);
     });
-    r.weak_next_witness = to_dfa(store, weak, atoms, bdd).shortest(true);
+    r.weak_next_witness = to_dfa(store, weak, sigma).shortest(true);
     r.weak_next_repairs = r.weak_next_witness.has_value();
     return r;
   }
@@ -160,7 +137,7 @@ template <class Atom>
     if (parents[k] != SIZE_MAX) end[parents[k]] = std::max(end[parents[k]], end[k]);
   }
   // f's own automaton is built once; each replacement is compared with it.
-  const auto equivalent = [&](formula g) { return compare(d, to_dfa(store, g, atoms, bdd)).equivalent; };
+  const auto equivalent = [&](formula g) { return compare(d, to_dfa(store, g, sigma)).equivalent; };
   for (std::size_t k = 1; k < occurrences.size(); ++k) {
     const formula o = occurrences[k];
     if (o.is(op::true_) || o.is(op::false_)) continue;

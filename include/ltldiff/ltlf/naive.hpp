@@ -5,10 +5,12 @@
 #include <cstddef>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/formula.hpp"
+#include "ltldiff/ltlf/program.hpp"
 #include "ltldiff/ltlf/trace.hpp"
 
 namespace ltldiff::ltlf {
@@ -19,11 +21,11 @@ inline constexpr std::uint32_t naive_max_depth = 2000;
 
 namespace detail {
 
-template <class Atom>
 class naive_evaluator {
  public:
-  naive_evaluator(const basic_formula_store<Atom>& store, const trace& tr)
-      : store_(store), trace_(tr) {}
+  // `column`: the trace column of each atom (by store index) that f mentions.
+  naive_evaluator(const trace& tr, std::unordered_map<std::uint32_t, std::size_t> column)
+      : trace_(tr), column_(std::move(column)) {}
 
   // sat(f)[t] is true when the suffix of the trace from step t satisfies f.
   const std::vector<bool>& sat(formula f) {
@@ -35,10 +37,8 @@ class naive_evaluator {
       case op::true_: v.assign(T, true); break;
       case op::false_: break;
       case op::atom: {
-        const std::string name = store_.atom_name(f);
-        const auto column = trace_.find(name);
-        if (!column) throw missing_proposition(name, trace_.propositions());
-        for (std::size_t t = 0; t < T; ++t) v[t] = trace_.get(*column, t);
+        const std::size_t column = column_.at(f.atom_index());
+        for (std::size_t t = 0; t < T; ++t) v[t] = trace_.get(column, t);
         break;
       }
       case op::not_: {
@@ -106,8 +106,8 @@ class naive_evaluator {
   }
 
  private:
-  const basic_formula_store<Atom>& store_;
   const trace& trace_;
+  std::unordered_map<std::uint32_t, std::size_t> column_;
   std::unordered_map<std::uint32_t, std::vector<bool>> memo_;
 };
 
@@ -120,7 +120,7 @@ template <class Atom>
   if (f.depth() > naive_max_depth)
     throw error("naive evaluator: formula depth " + std::to_string(f.depth()) +
                 " exceeds its limit of " + std::to_string(naive_max_depth));
-  return detail::naive_evaluator<Atom>(store, tr).sat(f);
+  return detail::naive_evaluator(tr, detail::atom_columns(store, f, tr.propositions())).sat(f);
 }
 
 template <class Atom>

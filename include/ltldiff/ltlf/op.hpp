@@ -1,6 +1,9 @@
-// ltldiff/ltlf/op.hpp — the LTLf operators, their arity, spelling and precedence.
+// ltldiff/ltlf/op.hpp — the LTLf operators and their table: arity, spelling, precedence,
+// associativity, temporal or not.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 
@@ -26,49 +29,61 @@ enum class op : std::uint8_t {
 
 inline constexpr int op_count = 15;
 
-[[nodiscard]] constexpr int arity(op o) noexcept {
-  switch (o) {
-    case op::true_: case op::false_: case op::atom: return 0;
-    case op::not_: case op::next: case op::weak_next: case op::eventually: case op::always:
-      return 1;
-    default: return 2;
-  }
+// What the parser, the printer and the generic code need to know about one operator. Every
+// query below reads this table, so a new operator is one enumerator and one row (and the
+// switches over `op`, which have no default, then fail to compile under -Wswitch until each
+// evaluator handles it).
+struct op_info {
+  op kind;
+  int arity;
+  std::string_view symbol;  // canonical spelling (the parser accepts more; see docs/ltlf.md)
+  int precedence;           // binding strength, loosest (1) first; leaves bind tightest (7)
+  bool right_associative;   // `->` and the binary temporal operators group to the right
+  bool temporal;
+};
+
+// In enumerator order (checked below).
+inline constexpr std::array<op_info, op_count> op_table{{
+    {op::true_, 0, "true", 7, false, false},
+    {op::false_, 0, "false", 7, false, false},
+    {op::atom, 0, "", 7, false, false},
+    {op::not_, 1, "!", 6, false, false},
+    {op::next, 1, "X", 6, false, true},
+    {op::weak_next, 1, "WX", 6, false, true},
+    {op::eventually, 1, "F", 6, false, true},
+    {op::always, 1, "G", 6, false, true},
+    {op::until, 2, "U", 5, true, true},
+    {op::release, 2, "R", 5, true, true},
+    {op::weak_until, 2, "W", 5, true, true},
+    {op::and_, 2, "&", 4, false, false},
+    {op::or_, 2, "|", 3, false, false},
+    {op::implies, 2, "->", 2, true, false},
+    {op::equiv, 2, "<->", 1, false, false},
+}};
+
+[[nodiscard]] constexpr const op_info& info(op o) noexcept {
+  return op_table[static_cast<std::size_t>(o)];
 }
 
-[[nodiscard]] constexpr bool is_temporal(op o) noexcept {
-  switch (o) {
-    case op::next: case op::weak_next: case op::eventually: case op::always: case op::until:
-    case op::release: case op::weak_until:
-      return true;
-    default: return false;
-  }
-}
-
+[[nodiscard]] constexpr int arity(op o) noexcept { return info(o).arity; }
+[[nodiscard]] constexpr bool is_temporal(op o) noexcept { return info(o).temporal; }
 // The canonical spelling the printer uses (the parser accepts more; see docs/ltlf.md).
-[[nodiscard]] constexpr std::string_view symbol(op o) noexcept {
-  constexpr std::string_view names[op_count] = {"true", "false", "", "!", "X", "WX", "F", "G",
-                                                "U", "R", "W", "&", "|", "->", "<->"};
-  return names[static_cast<int>(o)];
-}
-
+[[nodiscard]] constexpr std::string_view symbol(op o) noexcept { return info(o).symbol; }
 // Binding strength, loosest first; atoms and constants bind tightest.
-[[nodiscard]] constexpr int precedence(op o) noexcept {
-  switch (o) {
-    case op::equiv: return 1;
-    case op::implies: return 2;
-    case op::or_: return 3;
-    case op::and_: return 4;
-    case op::until: case op::release: case op::weak_until: return 5;
-    case op::not_: case op::next: case op::weak_next: case op::eventually: case op::always:
-      return 6;
-    default: return 7;
-  }
-}
-
+[[nodiscard]] constexpr int precedence(op o) noexcept { return info(o).precedence; }
 // `->` and the binary temporal operators group to the right; `&`, `|`, `<->` to the left.
 [[nodiscard]] constexpr bool is_right_associative(op o) noexcept {
-  return o == op::implies || o == op::until || o == op::release || o == op::weak_until;
+  return info(o).right_associative;
 }
+
+namespace detail {
+[[nodiscard]] constexpr bool op_table_in_order() noexcept {
+  for (std::size_t i = 0; i < op_table.size(); ++i)
+    if (op_table[i].kind != static_cast<op>(i)) return false;
+  return true;
+}
+}  // namespace detail
+static_assert(detail::op_table_in_order(), "op_table rows must follow the enumerators");
 
 static_assert(arity(op::until) == 2 && arity(op::not_) == 1 && arity(op::atom) == 0);
 static_assert(precedence(op::and_) > precedence(op::or_));

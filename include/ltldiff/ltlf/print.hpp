@@ -19,29 +19,17 @@ struct print_options {
 // Canonical spelling: `!`, `X`, `WX`, `F`, `G`, `U`, `R`, `W`, `&`, `|`, `->`, `<->`; atoms that
 // are not bare identifiers (or are named true/false) are double-quoted with \" and \\ escapes.
 // Iterative: formulas of any depth print without recursion.
-namespace detail {
-// Binary operators print with a space on each side.
-[[nodiscard]] constexpr std::string_view spaced_symbol(op o) noexcept {
-  switch (o) {
-    case op::until: return " U ";
-    case op::release: return " R ";
-    case op::weak_until: return " W ";
-    case op::and_: return " & ";
-    case op::or_: return " | ";
-    case op::implies: return " -> ";
-    default: return " <-> ";
-  }
-}
-}  // namespace detail
 
 template <class Atom>
 [[nodiscard]] std::string to_string(const basic_formula_store<Atom>& store, formula f,
                                     print_options options = {}) {
   std::string out;
-  // A work item prints a formula, or (when `text` is set) emits literal text.
+  // A work item prints a formula, or (when `text` is set) emits literal text, with a space on
+  // each side when `spaced` (binary operators).
   struct item {
     formula f;
     std::string_view text;
+    bool spaced = false;
   };
   std::vector<item> work{{f, {}}};
   const auto needs_parens = [&](formula child, int min_precedence) {
@@ -62,7 +50,9 @@ template <class Atom>
     const item it = work.back();
     work.pop_back();
     if (!it.f) {
+      if (it.spaced) out += ' ';
       out += it.text;
+      if (it.spaced) out += ' ';
       continue;
     }
     const formula g = it.f;
@@ -80,7 +70,7 @@ template <class Atom>
       const int p = precedence(k);
       const bool right = is_right_associative(k);
       push_operand(g[1], right ? p : p + 1);
-      work.push_back({{}, detail::spaced_symbol(k)});
+      work.push_back({{}, symbol(k), true});
       push_operand(g[0], right ? p + 1 : p);
     }
   }

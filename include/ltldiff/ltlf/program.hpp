@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -21,6 +22,24 @@ struct instruction {
   std::uint32_t a = 0;
   std::uint32_t b = 0;
 };
+
+// The column of each name in `propositions` (first match): the one binding of formula atoms to
+// named columns, used by program::bind, the DFA's letters, the naive evaluator and the
+// embedding. Throws proposition_error for the first name missing from `propositions`, saying
+// `whose` list it is missing from.
+[[nodiscard]] inline std::vector<std::size_t> bind_columns(std::span<const std::string> names,
+                                                           std::span<const std::string> propositions,
+                                                           std::string_view whose = "the trace's") {
+  std::vector<std::size_t> columns;
+  columns.reserve(names.size());
+  for (const std::string& a : names) {
+    std::size_t c = 0;
+    while (c < propositions.size() && propositions[c] != a) ++c;
+    if (c == propositions.size()) throw detail::missing_proposition(a, propositions, whose);
+    columns.push_back(c);
+  }
+  return columns;
+}
 
 // Invariant: every operand index is smaller than the instruction's own index, and the last
 // instruction is the root. Independent of the store once built.
@@ -54,23 +73,56 @@ class program {
   // Names of the propositions the formula mentions, in the order of first use bottom-up.
   [[nodiscard]] const std::vector<std::string>& atoms() const noexcept { return atoms_; }
 
-  // Column of each atom in `propositions`; throws proposition_error naming a missing one.
-  [[nodiscard]] std::vector<std::size_t> bind(
-      const std::vector<std::string>& propositions) const {
-    std::vector<std::size_t> columns;
-    columns.reserve(atoms_.size());
-    for (const std::string& a : atoms_) {
-      std::size_t c = 0;
-      while (c < propositions.size() && propositions[c] != a) ++c;
-      if (c == propositions.size()) throw detail::missing_proposition(a, propositions);
-      columns.push_back(c);
-    }
-    return columns;
+  // Column of each atom in `propositions`, indexed like atoms() (bind_columns).
+  [[nodiscard]] std::vector<std::size_t> bind(const std::vector<std::string>& propositions,
+                                              std::string_view whose = "the trace's") const {
+    return bind_columns(atoms_, propositions, whose);
   }
 
  private:
   std::vector<instruction> code_;
   std::vector<std::string> atoms_;
 };
+
+namespace detail {
+
+// The column of each atom of f, keyed by its index in the store: bind_columns over f's atoms in
+// ascending id (the order of program::atoms()), for code that walks the formula itself.
+template <class Atom>
+[[nodiscard]] std::unordered_map<std::uint32_t, std::size_t> atom_columns(
+    const basic_formula_store<Atom>& store, formula f, std::span<const std::string> propositions,
+    std::string_view whose = "the trace's") {
+  std::vector<std::uint32_t> atoms;
+  std::vector<std::string> names;
+  for (formula g : subformulas(f))
+    if (g.is(op::atom)) atoms.push_back(g.atom_index()), names.push_back(store.atom_name(g));
+  const std::vector<std::size_t> columns = bind_columns(names, propositions, whose);
+  std::unordered_map<std::uint32_t, std::size_t> out;
+  for (std::size_t i = 0; i < atoms.size(); ++i) out.emplace(atoms[i], columns[i]);
+  return out;
+}
+
+// program::bind() for the last proposition list seen, so evaluating many traces (or signals)
+// over the same propositions costs one comparison of the lists, no name lookups. Keeps its
+// state unchanged when binding throws.
+class binding_cache {
+ public:
+  [[nodiscard]] const std::vector<std::size_t>& columns(const program& p,
+                                                        const std::vector<std::string>& propositions) {
+    if (!bound_ || propositions != propositions_) {
+      columns_ = p.bind(propositions);
+      propositions_ = propositions;
+      bound_ = true;
+    }
+    return columns_;
+  }
+
+ private:
+  bool bound_ = false;
+  std::vector<std::string> propositions_;
+  std::vector<std::size_t> columns_;
+};
+
+}  // namespace detail
 
 }  // namespace ltldiff::ltlf

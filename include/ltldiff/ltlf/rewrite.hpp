@@ -3,11 +3,11 @@
 #pragma once
 
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/formula.hpp"
+#include "ltldiff/ltlf/transform.hpp"
 
 namespace ltldiff::ltlf {
 
@@ -34,14 +34,12 @@ inline constexpr op paper_operators[8] = {op::eventually, op::always, op::next, 
 template <class Atom>
 [[nodiscard]] formula to_paper_operators(basic_formula_store<Atom>& store, formula f,
                                          formula fallback_atom = {}) {
-  std::unordered_map<std::uint32_t, formula> done;  // node id → rewritten
   const formula tt = store.constant(true), ff = store.constant(false);
   const auto neg = [&](formula x) {
     return x == tt ? ff : x == ff ? tt : x.is(op::not_) ? x[0] : store.make(op::not_, x);
   };
-  for (formula g : subformulas(f)) {
-    const formula a = g.arity() >= 1 ? done.at(g[0].id()) : formula{};
-    const formula b = g.arity() == 2 ? done.at(g[1].id()) : formula{};
+  // Each rule sees the operands already rewritten; only what it returns is built.
+  const formula out = transform_operands(f, [&](formula g, formula a, formula b) {
     const bool at = a == tt, af = a == ff, bt = b == tt, bf = b == ff;
     formula r;
     switch (g.kind()) {
@@ -74,9 +72,8 @@ template <class Atom>
             : store.make(op::or_, store.make(op::until, a, b), store.make(op::always, a));
         break;
     }
-    done.emplace(g.id(), r);
-  }
-  const formula out = done.at(f.id());
+    return r;
+  });
   // Constants left only under X (or as the whole formula): spell them with a proposition.
   bool has_constant = false;
   for (formula g : subformulas(out)) has_constant |= g.is(op::true_) || g.is(op::false_);
@@ -87,16 +84,9 @@ template <class Atom>
   const formula p = fallback_atom;
   const formula spelled_tt = store.make(op::or_, p, store.make(op::not_, p));
   const formula spelled_ff = store.make(op::and_, p, store.make(op::not_, p));
-  done.clear();
-  for (formula g : subformulas(out)) {
-    formula r = g;
-    if (g.is(op::true_)) r = spelled_tt;
-    else if (g.is(op::false_)) r = spelled_ff;
-    else if (g.arity() == 1) r = store.make(g.kind(), done.at(g[0].id()));
-    else if (g.arity() == 2) r = store.make(g.kind(), done.at(g[0].id()), done.at(g[1].id()));
-    done.emplace(g.id(), r);
-  }
-  return done.at(out.id());
+  return transform(store, out, [&](formula g) {
+    return g.is(op::true_) ? spelled_tt : g.is(op::false_) ? spelled_ff : g;
+  });
 }
 
 }  // namespace ltldiff::ltlf

@@ -112,7 +112,7 @@ class robustness_evaluator {
   // One backward sweep over the same DP: O(|φ| · T). With the exact semantics this is the
   // subgradient that follows the selected argument of each max/min (ties: the first).
   Scalar gradient(const signal_view<Scalar>& s, Scalar* grad, robustness_options<Scalar> o = {}) {
-    forward(s, o);
+    const std::vector<std::size_t>& columns = forward(s, o);
     const std::size_t T = s.steps, m = program_.size();
     const detail::soft_ops<Scalar> f{o.temperature};
     adjoint_.assign(m * T, Scalar(0));
@@ -132,7 +132,7 @@ class robustness_evaluator {
       switch (ins.kind) {
         case op::true_: case op::false_: break;
         case op::atom:
-          for (std::size_t t = 0; t < T; ++t) grad[s.offset(t, columns_[ins.a])] += g[t];
+          for (std::size_t t = 0; t < T; ++t) grad[s.offset(t, columns[ins.a])] += g[t];
           break;
         case op::not_: for (std::size_t t = 0; t < T; ++t) ga[t] -= g[t]; break;
         case op::and_:
@@ -197,21 +197,25 @@ class robustness_evaluator {
 
  private:
   // The value one step past the end: bottom for X, U, F; its negation for WX, W, R, G.
+  // (Only the temporal operators read it; no default, so a new operator must choose.)
   static Scalar end_value(op k, Scalar bottom) noexcept {
-    return k == op::weak_next || k == op::weak_until || k == op::release || k == op::always
-               ? -bottom
-               : bottom;
+    switch (k) {
+      case op::weak_next: case op::weak_until: case op::release: case op::always: return -bottom;
+      case op::next: case op::until: case op::eventually: return bottom;
+      case op::true_: case op::false_: case op::atom: case op::not_: case op::and_: case op::or_:
+      case op::implies: case op::equiv:
+        return bottom;
+    }
+    return bottom;
   }
 
-  void forward(const signal_view<Scalar>& s, const robustness_options<Scalar>& o) {
+  // Fills values_; returns the column of each atom of the program in s.
+  const std::vector<std::size_t>& forward(const signal_view<Scalar>& s,
+                                          const robustness_options<Scalar>& o) {
     if (s.steps == 0) throw error("robustness: an empty signal has no value (need at least 1 step)");
     if (!(o.temperature >= 0)) throw error("robustness: the temperature must be ≥ 0");
     if (!s.names) throw error("robustness: the signal has no proposition names");
-    if (!bound_ || *s.names != bound_names_) {
-      columns_ = program_.bind(*s.names);
-      bound_names_ = *s.names;
-      bound_ = true;
-    }
+    const std::vector<std::size_t>& columns = binding_.columns(program_, *s.names);
     const std::size_t T = s.steps, m = program_.size();
     const detail::soft_ops<Scalar> f{o.temperature};
     values_.resize(m * T);
@@ -226,7 +230,7 @@ class robustness_evaluator {
         case op::true_: std::fill_n(v, T, -o.bottom); break;
         case op::false_: std::fill_n(v, T, o.bottom); break;
         case op::atom:
-          for (std::size_t t = 0; t < T; ++t) v[t] = s(t, columns_[ins.a]);
+          for (std::size_t t = 0; t < T; ++t) v[t] = s(t, columns[ins.a]);
           break;
         case op::not_: for (std::size_t t = 0; t < T; ++t) v[t] = -a[t]; break;
         case op::and_: for (std::size_t t = 0; t < T; ++t) v[t] = f.min(a[t], b[t]); break;
@@ -258,12 +262,11 @@ class robustness_evaluator {
           break;
       }
     }
+    return columns;
   }
 
   program program_;
-  bool bound_ = false;
-  std::vector<std::string> bound_names_;
-  std::vector<std::size_t> columns_;
+  detail::binding_cache binding_;
   std::vector<Scalar> values_, adjoint_;
 };
 

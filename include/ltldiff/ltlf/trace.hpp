@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -19,14 +20,13 @@
 namespace ltldiff::ltlf {
 
 namespace detail {
-using ltldiff::detail::join_names;
 
 // The error for a formula atom that the data it meets (a trace, a task) does not provide.
 [[nodiscard]] inline proposition_error missing_proposition(
     const std::string& name, std::span<const std::string> props,
     std::string_view whose = "the trace's") {
   std::string m = "formula proposition '" + name + "' is not among ";
-  m.append(whose).append(" propositions ").append(join_names(props));
+  m.append(whose).append(" propositions ").append(ltldiff::detail::join_names(props));
   return proposition_error::create(m, name);
 }
 
@@ -73,8 +73,8 @@ class trace {
     w = value ? (w | detail::step_bit(step)) : (w & ~detail::step_bit(step));
   }
 
-  // The packed bits of one proposition (layout: detail/bits.hpp).
-  [[nodiscard]] std::span<const detail::word> row(std::size_t prop) const noexcept {
+  // The packed bits of one proposition, 64 steps a word (layout: detail/bits.hpp).
+  [[nodiscard]] std::span<const std::uint64_t> row(std::size_t prop) const noexcept {
     const std::size_t n = detail::word_count(length_);
     return {words_.data() + prop * n, n};
   }
@@ -123,8 +123,8 @@ class trace_batch {
     for (std::size_t i = 0; i < traces.size(); ++i) {
       if (traces[i].propositions() != propositions_)
         throw error("trace batch: trace " + std::to_string(i) + " has propositions " +
-                    detail::join_names(traces[i].propositions()) + ", trace 0 has " +
-                    detail::join_names(propositions_));
+                    ltldiff::detail::join_names(traces[i].propositions()) + ", trace 0 has " +
+                    ltldiff::detail::join_names(propositions_));
       for (std::size_t p = 0; p < propositions_.size(); ++p)
         for (std::size_t t = 0; t < traces[i].length(); ++t)
           if (traces[i].get(p, t)) set(i, p, t);
@@ -157,8 +157,9 @@ class trace_batch {
     return lengths_.empty() ? 0 : lengths_[order_[g * lanes_per_group]];
   }
   [[nodiscard]] std::size_t lane_of_slot(std::size_t slot) const noexcept { return order_[slot]; }
-  [[nodiscard]] std::span<const detail::word> step_words(std::size_t g,
-                                                         std::size_t prop) const noexcept {
+  // Step t of proposition `prop` in group g: one word, bit s % 64 for slot s.
+  [[nodiscard]] std::span<const std::uint64_t> step_words(std::size_t g,
+                                                          std::size_t prop) const noexcept {
     const std::size_t n = group_length(g);
     return {words_.data() + group_offset_[g] + prop * n, n};
   }

@@ -17,6 +17,7 @@
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/dfa.hpp"
 #include "ltldiff/ltlf/lint.hpp"
+#include "ltldiff/ltlf/transform.hpp"
 #include "ltldiff/spec/extract.hpp"
 #include "ltldiff/spec/prompt.hpp"
 #include "ltldiff/spec/spec.hpp"
@@ -77,6 +78,36 @@ namespace detail {
   return n;
 }
 
+// A model's answer examined: the specification it gives, or why it is rejected.
+struct examined_candidate {
+  std::optional<task_spec> spec;
+  std::string rejection;  // set exactly when spec is empty
+};
+
+// Extracts, validates and lints one answer. A rejection is a value: the extraction's reason,
+// the validation or automaton error's message, or the lint finding.
+[[nodiscard]] inline examined_candidate examine_candidate(std::string_view answer, std::size_t index,
+                                                          const spec_options& validation) {
+  const extracted_json ex = extract_json_object(answer);
+  if (!ex.ok()) return {std::nullopt, ex.reason};
+  examined_candidate out;
+  ltlf::lint_report lint;
+  try {
+    out.spec = task_spec::parse(ex.json, "candidate " + std::to_string(index), validation);
+    lint = ltlf::lint(out.spec->store(), out.spec->formula(), {}, 0);
+  } catch (const std::exception& e) {  // spec_error, or a formula too deep for the automaton
+    return {std::nullopt, e.what()};
+  }
+  // A formula nothing satisfies, or everything does, cannot guide anything.
+  if (!lint.usable()) {
+    std::string why = lint.to_string();
+    why = why.substr(0, why.find('\n'));
+    if (lint.weak_next_repairs) why += "; reading X as WX would make it satisfiable";
+    return {std::nullopt, why};
+  }
+  return out;
+}
+
 }  // namespace detail
 
 // Asks `model` for options.k candidates for the task `description` (the paper's system
@@ -102,40 +133,36 @@ template <language_model Model>
     candidate c;
     c.index = i;
     spec_of.push_back(SIZE_MAX);
+    std::optional<task_spec> spec;
+    bool answered = true;
     try {
-      try {
-        c.answer = model(paper_system_prompt, description);
-      } catch (const std::exception& e) {
-        throw error(std::string("the model call failed: ") + e.what());
-      }
-      const extracted_json ex = extract_json_object(c.answer);
-      if (!ex.ok()) throw spec_error::create(ex.reason, "", 0, 0);
-      task_spec s = task_spec::parse(ex.json, "candidate " + std::to_string(i), options.validation);
-      // A formula nothing satisfies, or everything does, cannot guide anything.
-      const ltlf::lint_report lint = ltlf::lint(s.store(), s.formula(), {}, 0);
-      if (!lint.usable()) {
-        std::string why = lint.to_string();
-        why = why.substr(0, why.find('\n'));
-        if (lint.weak_next_repairs) why += "; reading X as WX would make it satisfiable";
-        throw error(why);
-      }
-      c.written = s.ltl_formula();
-      c.formula = s.formula_string();
-      std::vector<std::string> key_props = s.propositions();
+      c.answer = model(paper_system_prompt, description);
+    } catch (const std::exception& e) {
+      answered = false;
+      c.reason = std::string("the model call failed: ") + e.what();
+    }
+    if (answered) {
+      detail::examined_candidate ex = detail::examine_candidate(c.answer, i, options.validation);
+      c.reason = std::move(ex.rejection);
+      spec = std::move(ex.spec);
+    }
+    if (spec) {
+      c.written = spec->ltl_formula();
+      c.formula = spec->formula_string();
+      std::vector<std::string> key_props = spec->propositions();
       std::sort(key_props.begin(), key_props.end());
       auto [it, fresh] = seen.emplace(std::make_pair(key_props, c.formula), i);
       if (fresh) {
         c.status = candidate_status::kept;
         spec_of.back() = specs.size();
-        specs.push_back(std::move(s));
+        specs.push_back(std::move(*spec));
       } else {
         c.status = candidate_status::duplicate;
         c.reason = "the same specification as candidate " + std::to_string(it->second);
         spec_of.back() = spec_of[it->second - 1];
       }
-    } catch (const std::exception& e) {
+    } else {
       c.status = candidate_status::rejected;
-      c.reason = e.what();
     }
     report.candidates.push_back(std::move(c));
     if (options.on_candidate) options.on_candidate(report.candidates.back());
@@ -154,7 +181,7 @@ template <language_model Model>
     for (std::size_t s = 0; s < specs.size(); ++s) {
       std::vector<std::string> atoms = specs[s].atoms();
       std::sort(atoms.begin(), atoms.end());
-      const ltlf::formula f = ltlf::parse(shared, specs[s].formula_string());
+      const ltlf::formula f = ltlf::copy(specs[s].store(), specs[s].formula(), shared);
       std::size_t g = 0;
       while (g < reps.size() && !(reps[g].first == atoms &&
                                   ltlf::check_equivalence(shared, reps[g].second, f).equivalent))

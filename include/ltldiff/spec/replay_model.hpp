@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ltldiff/detail/read_file.hpp"
 #include "ltldiff/error.hpp"
 
 namespace ltldiff::spec {
@@ -22,11 +23,15 @@ namespace ltldiff::spec {
 class replay_model {
  public:
   explicit replay_model(std::string path) : path_(std::move(path)) {
-    std::ifstream in(path_);
-    if (!in) throw error("cannot open replay file '" + path_ + "'");
-    std::string line;
-    for (std::size_t no = 1; std::getline(in, line); ++no) {
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string text = ltldiff::detail::read_file(path_, "replay file");
+    std::size_t no = 0;
+    for (std::size_t pos = 0; pos < text.size();) {
+      std::size_t nl = text.find('\n', pos);
+      if (nl == std::string::npos) nl = text.size();
+      const std::string_view line = std::string_view(text).substr(pos, nl - pos);
+      pos = nl + 1;
+      ++no;
+      if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
       nlohmann::json j;
       try {
         j = nlohmann::json::parse(line);

@@ -20,6 +20,7 @@
 #include "ltldiff/ltlf/formula.hpp"
 #include "ltldiff/ltlf/parse.hpp"
 #include "ltldiff/ltlf/print.hpp"
+#include "ltldiff/ltlf/transform.hpp"
 #include "ltldiff/spec/detail/json_position.hpp"
 
 namespace ltldiff::spec {
@@ -220,37 +221,24 @@ inline task_spec task_spec::parse(std::string_view text, std::string_view source
   }
   // Resolve every atom: p<i>, the exact text, or the identifier.
   std::vector<bool> used(s.props_.size());
-  std::unordered_map<std::uint32_t, ltlf::formula> done;
-  for (ltlf::formula g : ltlf::subformulas(parsed)) {
-    ltlf::formula r;
-    if (g.is(ltlf::op::atom)) {
-      const std::string& name = raw.atom_name(g);
-      std::optional<std::size_t> index;
-      if (auto it = by_text.find(name); it != by_text.end()) index = it->second;
-      else if (auto it2 = by_id.find(name); it2 != by_id.end()) index = it2->second;
-      else if (name.size() >= 2 && name[0] == 'p' &&
-               name.find_first_not_of("0123456789", 1) == std::string::npos && name[1] != '0') {
-        const std::size_t k = name.size() <= 6 ? std::stoul(name.substr(1)) : 0;
-        if (k >= 1 && k <= s.props_.size()) index = k - 1;
-      }
-      if (!index)
-        throw fail("ltl_formula", at("ltl_formula"),
-                   "'" + name + "' is not a declared proposition (write p1..p" +
-                       std::to_string(s.props_.size()) +
-                       ", a proposition's text in double quotes, or its identifier: " +
-                       ltldiff::detail::join_names(s.atoms_) + ")");
-      used[*index] = true;
-      r = s.store_.atom(s.atoms_[*index]);
-    } else if (g.arity() == 0) {
-      r = s.store_.constant(g.is(ltlf::op::true_));
-    } else if (g.arity() == 1) {
-      r = s.store_.make(g.kind(), done.at(g[0].id()));
-    } else {
-      r = s.store_.make(g.kind(), done.at(g[0].id()), done.at(g[1].id()));
+  s.formula_ = ltlf::copy(raw, parsed, s.store_, [&](const std::string& name) {
+    std::optional<std::size_t> index;
+    if (auto it = by_text.find(name); it != by_text.end()) index = it->second;
+    else if (auto it2 = by_id.find(name); it2 != by_id.end()) index = it2->second;
+    else if (name.size() >= 2 && name[0] == 'p' &&
+             name.find_first_not_of("0123456789", 1) == std::string::npos && name[1] != '0') {
+      const std::size_t k = name.size() <= 6 ? std::stoul(name.substr(1)) : 0;
+      if (k >= 1 && k <= s.props_.size()) index = k - 1;
     }
-    done.emplace(g.id(), r);
-  }
-  s.formula_ = done.at(parsed.id());
+    if (!index)
+      throw fail("ltl_formula", at("ltl_formula"),
+                 "'" + name + "' is not a declared proposition (write p1..p" +
+                     std::to_string(s.props_.size()) +
+                     ", a proposition's text in double quotes, or its identifier: " +
+                     ltldiff::detail::join_names(s.atoms_) + ")");
+    used[*index] = true;
+    return s.store_.atom(s.atoms_[*index]);
+  });
 
   bool temporal = false;
   for (ltlf::formula g : ltlf::subformulas(s.formula_)) temporal |= ltlf::is_temporal(g.kind());

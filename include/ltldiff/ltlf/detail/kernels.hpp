@@ -38,15 +38,25 @@ inline bool apply_pointwise(op k, word* out, const word* a, const word* b, std::
     case op::equiv:
       for (std::size_t j = 0; j < n; ++j) out[j] = ~(a[j] ^ b[j]);
       return true;
-    default:
+    case op::atom: case op::next: case op::weak_next: case op::eventually: case op::always:
+    case op::until: case op::release: case op::weak_until:
       return false;
   }
+  return false;
 }
 
 // Value of U, F, W, G, R "one step past the end" in the form the carry chain computes:
 // a U b, F a and ¬(a R b) = ¬a U ¬b are false there, a W b and G a are true.
 [[nodiscard]] constexpr bool end_value(op k) noexcept {
-  return k == op::weak_until || k == op::always;
+  switch (k) {
+    case op::weak_until: case op::always: return true;
+    case op::until: case op::eventually: case op::release: return false;
+    // Not carry chains: the value is unused.
+    case op::true_: case op::false_: case op::atom: case op::not_: case op::next:
+    case op::weak_next: case op::and_: case op::or_: case op::implies: case op::equiv:
+      return false;
+  }
+  return false;
 }
 
 // The backward recursion v(t) = y(t) | (x(t) & v(t+1)) over a block of words, as binary
@@ -135,8 +145,9 @@ inline bool run_bitparallel(std::span<const instruction> code, std::span<const s
                 [&](std::size_t j, word& x, word& y) { x = ~(a[j] & b[j]), y = ~b[j]; }, true,
                 has_last, last_mask, inject);
             break;
-          default:
-            break;
+          case op::true_: case op::false_: case op::not_: case op::and_: case op::or_:
+          case op::implies: case op::equiv:
+            break;  // pointwise: done by apply_pointwise
         }
       if (has_last) out[n - 1] &= last_mask;  // keep padding zero
     }
@@ -220,8 +231,9 @@ inline std::vector<bool> run_batch(std::span<const instruction> code,
               for (std::size_t j = n; j-- > 0;)
                 out[j] = c = (alive[j] & b[j] & (a[j] | c)) | ~alive[j];
               break;
-            default:
-              break;
+            case op::true_: case op::false_: case op::not_: case op::and_: case op::or_:
+            case op::implies: case op::equiv:
+              break;  // pointwise: done by apply_pointwise
           }
         carry[i] = c;
       }

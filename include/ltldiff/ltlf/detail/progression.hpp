@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -12,11 +13,19 @@
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/detail/bdd.hpp"
 #include "ltldiff/ltlf/formula.hpp"
+#include "ltldiff/ltlf/transform.hpp"
 
 namespace ltldiff::ltlf::detail {
 
 // The recursive steps below recurse over the formula; deeper formulas are refused.
 inline constexpr std::uint32_t automaton_max_depth = 1000;
+
+inline void check_automaton_depth(formula f) {
+  if (f.depth() > automaton_max_depth)
+    throw error("ltlf: formula depth " + std::to_string(f.depth()) +
+                " exceeds the automaton construction's limit of " +
+                std::to_string(automaton_max_depth));
+}
 
 // The BDD variable of each of the store's atoms: its position in `atoms`, or -1.
 template <class Atom>
@@ -37,10 +46,7 @@ class progression {
 
   // Negation normal form: ! only on atoms, no ->, <->.
   formula nnf(formula f, bool neg = false) {
-    if (f.depth() > automaton_max_depth)
-      throw error("ltlf: formula depth " + std::to_string(f.depth()) +
-                  " exceeds the automaton construction's limit of " +
-                  std::to_string(automaton_max_depth));
+    check_automaton_depth(f);
     const std::uint64_t key = std::uint64_t{f.id()} << 1 | neg;
     if (auto it = nnf_memo_.find(key); it != nnf_memo_.end()) return it->second;
     formula r;
@@ -74,8 +80,8 @@ class progression {
 
   // ACI-normalised conjunction / disjunction: flattened, constants absorbed, operands sorted
   // by id without repeats, p with !p collapsed. Keeps the set of progressed formulas finite.
-  formula conj(std::vector<formula> xs) { return junction(op::and_, std::move(xs)); }
-  formula disj(std::vector<formula> xs) { return junction(op::or_, std::move(xs)); }
+  formula conj(const std::vector<formula>& xs) { return aci_junction(op::and_, xs); }
+  formula disj(const std::vector<formula>& xs) { return aci_junction(op::or_, xs); }
 
   // A canonical form for a Boolean combination of temporal obligations: the disjunction of
   // its DNF cubes (each a set of non-Boolean leaves), contradictory cubes dropped and cubes
@@ -127,8 +133,9 @@ class progression {
       case op::until: case op::weak_until:
         return disj({prog(f[1], letter), conj({prog(f[0], letter), f})});
       case op::release: return conj({prog(f[1], letter), disj({prog(f[0], letter), f})});
-      default: throw error("ltlf: progression needs negation normal form");
+      case op::implies: case op::equiv: break;
     }
+    throw error("ltlf: progression needs negation normal form");
   }
   bool last(formula f, std::uint64_t letter) {
     switch (f.kind()) {
@@ -143,8 +150,9 @@ class progression {
       case op::eventually: case op::always: return last(f[0], letter);
       case op::until: case op::release: return last(f[1], letter);
       case op::weak_until: return last(f[1], letter) || last(f[0], letter);
-      default: throw error("ltlf: progression needs negation normal form");
+      case op::implies: case op::equiv: break;
     }
+    throw error("ltlf: progression needs negation normal form");
   }
 
   // All letters at once: a partition of the alphabet into guards, each with the formula the
@@ -188,7 +196,7 @@ class progression {
         r = combine(branches(f[1], bdd), rest, true, bdd);
         break;
       }
-      default: throw error("ltlf: progression needs negation normal form");
+      case op::implies: case op::equiv: throw error("ltlf: progression needs negation normal form");
     }
     return branch_memo_.emplace(f.id(), std::move(r)).first->second;
   }
@@ -245,31 +253,18 @@ class progression {
     return {{f}};
   }
 
-  formula junction(op kind, std::vector<formula> xs) {
+  formula aci_junction(op kind, const std::vector<formula>& xs) {
     const formula unit = kind == op::and_ ? tt_ : ff_, zero = kind == op::and_ ? ff_ : tt_;
+    const auto by_id = [](formula a, formula b) { return a.id() < b.id(); };
     std::vector<formula> flat;
-    while (!xs.empty()) {
-      const formula x = xs.back();
-      xs.pop_back();
-      if (x.is(kind)) {
-        xs.push_back(x[0]);
-        xs.push_back(x[1]);
-      } else if (x == zero) {
-        return zero;
-      } else if (x != unit) {
-        flat.push_back(x);
-      }
-    }
-    std::sort(flat.begin(), flat.end(), [](formula a, formula b) { return a.id() < b.id(); });
+    for (formula x : xs) flatten_into(kind, x, flat);
+    if (std::find(flat.begin(), flat.end(), zero) != flat.end()) return zero;
+    std::erase(flat, unit);
+    std::sort(flat.begin(), flat.end(), by_id);
     flat.erase(std::unique(flat.begin(), flat.end()), flat.end());
     for (formula x : flat)
-      if (x.is(op::not_) && std::binary_search(flat.begin(), flat.end(), x[0],
-                                                [](formula a, formula b) { return a.id() < b.id(); }))
-        return zero;
-    if (flat.empty()) return unit;
-    formula r = flat[0];
-    for (std::size_t i = 1; i < flat.size(); ++i) r = s_.make(kind, r, flat[i]);
-    return r;
+      if (x.is(op::not_) && std::binary_search(flat.begin(), flat.end(), x[0], by_id)) return zero;
+    return ltlf::junction(s_, kind, std::span<const formula>(flat));
   }
 
   basic_formula_store<Atom>& s_;
