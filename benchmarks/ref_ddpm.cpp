@@ -55,7 +55,7 @@ reference_models& models() {
 
 void sample(benchmark::State& state, const reverse_plan& plan, Eigen::Index batch) {
   reference_models& m = models();
-  ltlmag_sampler<traj, agents> sampler(m.policies(), &m.g, plan);
+  const ltlmag_sampler<traj, agents> sampler(m.policies(), &m.g, plan);
   std::mt19937_64 rng(1);
   for (auto _ : state) {
     const matrix& x = sampler.sample(rng, batch, m.z, m.obs);

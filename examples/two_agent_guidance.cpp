@@ -3,13 +3,14 @@
 // guidance, report how often "!in_b U in_a" holds, and draw both sets of samples as an SVG.
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -21,7 +22,8 @@
 #include "ltldiff/diffusion.hpp"
 #include "ltldiff/ltlf/embedding.hpp"
 #include "ltldiff/ltlf/parse.hpp"
-#include "toy/two_agent_task.hpp"
+#include "number.hpp"
+#include "two_agent_task.hpp"
 
 namespace {
 
@@ -41,10 +43,13 @@ struct options {
   std::string svg = "two_agent_guidance.svg";
 };
 
+// The value of a flag as a finite number in [min, max] (the tool's one number reader).
 template <class T>
-[[nodiscard]] bool parse_number(std::string_view s, T& out) {
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc{} && end == s.data() + s.size();
+[[nodiscard]] bool read_number(std::string_view s, T& out, T min = ltldiff::tools::lowest_number<T>,
+                               T max = std::numeric_limits<T>::max()) {
+  const std::optional<T> v = ltldiff::tools::parse_number(s, min, max);
+  if (v) out = *v;
+  return v.has_value();
 }
 
 // Every flag takes a value; false on an unknown flag, a missing value or one out of range.
@@ -54,15 +59,15 @@ template <class T>
     const std::string_view flag = argv[i], value = argv[i + 1];
     bool ok = false;
     if (flag == "--seed")
-      ok = parse_number(value, o.seed);
+      ok = read_number(value, o.seed);
     else if (flag == "--steps")
-      ok = parse_number(value, o.steps) && o.steps > 0;
+      ok = read_number<std::size_t>(value, o.steps, 1);
     else if (flag == "--samples")
-      ok = parse_number(value, o.samples) && o.samples > 0;
+      ok = read_number<std::size_t>(value, o.samples, 1);
     else if (flag == "--xi")
-      ok = parse_number(value, o.xi) && std::isfinite(o.xi) && o.xi >= 0;
+      ok = read_number(value, o.xi, 0.0);
     else if (flag == "--clip")
-      ok = parse_number(value, o.clip) && std::isfinite(o.clip) && o.clip >= 0;
+      ok = read_number(value, o.clip, 0.0);
     else if (flag == "--svg") {
       o.svg = value;
       ok = !value.empty();
@@ -117,7 +122,7 @@ void draw_panel(std::ostream& out, const panel& p, int id, const std::string& ti
   // Samples over the regions, so the eye sees where they end; clipped to the world box.
   out << "<g clip-path='url(#c" << id
       << ")' fill='none' stroke-width='1.2' stroke-opacity='0.3'>\n";
-  const dif::joint_layout l = toy::layout();
+  const ltldiff::trajectory::joint_layout l = toy::layout();
   for (Eigen::Index j = 0; j < joint.cols(); ++j)
     for (std::size_t n = 0; n < toy::agents; ++n) {
       out << "<polyline stroke='" << colour[n] << "'"
@@ -185,10 +190,9 @@ int main(int argc, char** argv) {
   (void)train(g, data, t, rng);
 
   const std::array<const dif::denoiser<float>*, 2> policies{&pi[0], &pi[1]};
-  dif::ltlmag_sampler<toy::trajectory, 2> base(policies, nullptr, dif::ddpm_plan(schedule));
-  dif::ltlmag_sampler<toy::trajectory, 2> guided(policies, &g, dif::ddpm_plan(schedule),
-                                                 {.xi = o.xi});
-  base.clip_sample() = guided.clip_sample() = o.clip;
+  const dif::sampler_options so{.guidance = {.xi = o.xi}, .clip_sample = o.clip};
+  dif::ltlmag_sampler<toy::trajectory, 2> base(policies, nullptr, dif::ddpm_plan(schedule), so);
+  dif::ltlmag_sampler<toy::trajectory, 2> guided(policies, &g, dif::ddpm_plan(schedule), so);
   // Both samplers draw the same noise, so the difference between them is the guidance alone.
   std::mt19937_64 a = rng, b = rng;
   const Eigen::MatrixXf none(0, 2);

@@ -5,34 +5,35 @@ include(Catch)
 add_library(ltldiff_catch_main OBJECT catch_main.cpp)
 target_link_libraries(ltldiff_catch_main PUBLIC Catch2::Catch2)
 
-# ltldiff_add_tests(<name> <module> <sources...>): one test program per module.
-function(ltldiff_add_tests name)
+# ltldiff_add_tests(<name> <component> <sources...>): one test program per module, linked to
+# its component alone, so a header that reaches past the component's dependencies (ltlf
+# including Eigen, say) fails to build here.
+function(ltldiff_add_tests name component)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ltldiff::ltldiff ltldiff_catch_main ltldiff_strict)
+  target_link_libraries(${name} PRIVATE ltldiff::${component} ltldiff_catch_main ltldiff_strict)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE LTLDIFF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-ltldiff_add_tests(ltlf_tests
+ltldiff_add_tests(ltlf_tests ltlf
   ltlf/instantiations.cpp ltlf/op.cpp ltlf/formula.cpp ltlf/parse.cpp ltlf/print.cpp
   ltlf/trace.cpp ltlf/read_trace.cpp ltlf/program.cpp ltlf/naive.cpp ltlf/evaluate.cpp
   ltlf/paper_formulas.cpp ltlf/rewrite.cpp ltlf/embedding.cpp ltlf/robustness.cpp
   ltlf/dfa.cpp ltlf/monitor.cpp ltlf/transform.cpp)
 
-ltldiff_add_tests(spec_tests spec/spec.cpp ltlf/lint.cpp spec/extract.cpp spec/generate.cpp spec/replay_model.cpp)
-if(LTLDIFF_HAVE_HTTP)
-  ltldiff_add_tests(spec_http_tests spec/chat_model.cpp)
-  target_link_libraries(spec_http_tests PRIVATE ltldiff::http)
+ltldiff_add_tests(spec_tests spec spec/spec.cpp ltlf/lint.cpp spec/extract.cpp spec/generate.cpp spec/replay_model.cpp)
+if(TARGET ltldiff::http)
+  ltldiff_add_tests(spec_http_tests http spec/chat_model.cpp)
 endif()
 
-ltldiff_add_tests(nn_tests
+ltldiff_add_tests(nn_tests nn
   nn/instantiations.cpp nn/activation.cpp nn/mlp.cpp nn/optimizer.cpp nn/time_embedding.cpp
   nn/random.cpp nn/safetensors.cpp nn/mlp_io.cpp)
-ltldiff_add_tests(diffusion_tests diffusion/instantiations.cpp diffusion/schedule.cpp
-  diffusion/reverse_plan.cpp diffusion/network.cpp diffusion/predicates.cpp diffusion/satisfaction.cpp
+ltldiff_add_tests(trajectory_tests trajectory trajectory/instantiations.cpp trajectory/predicates.cpp)
+ltldiff_add_tests(diffusion_tests diffusion diffusion/instantiations.cpp diffusion/schedule.cpp
+  diffusion/reverse_plan.cpp diffusion/network.cpp diffusion/satisfaction.cpp
   diffusion/regressor.cpp diffusion/denoiser.cpp diffusion/ltlmag.cpp diffusion/io.cpp)
-target_include_directories(diffusion_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 add_subdirectory(cli)
 

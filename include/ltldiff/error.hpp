@@ -1,6 +1,21 @@
 // ltldiff/error.hpp — the exception hierarchy; every message names what went wrong and where.
+//
+// Which class covers which condition (each is built by its static create()):
+//   error              the base; also a bad argument with no class of its own (an empty batch
+//                      request, a null policy, a DDIM step count past the schedule), and I/O
+//                      failures (cannot open, read, write or rename a file)
+//   parse_error        LTLf formula text that does not parse (byte offset, caret line)
+//   trace_error        malformed trace input, CSV or compact string (line, column)
+//   proposition_error  a formula names a proposition the data does not provide
+//   spec_error         an invalid task specification (JSON field, line, column)
+//   dimension_error    sizes that do not fit: a matrix or vector of the wrong shape passed in,
+//                      parts built for different sizes, an embedding longer than its dimension
+//   format_error       the content of a model or tensor file: malformed safetensors, missing
+//                      or bad metadata, a stored tensor or architecture that is not what the
+//                      caller asked for
 #pragma once
 
+#include <concepts>
 #include <cstddef>
 #include <exception>
 #include <memory>
@@ -89,18 +104,58 @@ class spec_error : public error {
   std::size_t column_;
 };
 
-// A size that does not fit: an embedding longer than its dimension, a tensor of the wrong
-// shape. `needed()` and `available()` say by how much.
+// A size that does not fit: a matrix of the wrong shape, parts built for different sizes, an
+// embedding longer than its dimension. what() reads "where: what: expected E, got A", with a
+// shape written as a count ("5") or rows×cols ("3×4"); expected() and actual() are those
+// shapes, needed() and available() their element counts.
 class dimension_error : public error {
  public:
-  dimension_error(const std::string& message, std::size_t needed, std::size_t available)
-      : error(message), needed_(needed), available_(available) {}
-  [[nodiscard]] std::size_t needed() const noexcept { return needed_; }
-  [[nodiscard]] std::size_t available() const noexcept { return available_; }
+  // A count, or rows × cols; built from any integer type (Eigen::Index, std::size_t) so call
+  // sites need no casts. Sizes are never negative.
+  class shape {
+   public:
+    constexpr shape(std::integral auto count) noexcept  // implicit: a count reads as one
+        : rows_(static_cast<std::size_t>(count)) {}
+    constexpr shape(std::integral auto rows, std::integral auto cols) noexcept
+        : rows_(static_cast<std::size_t>(rows)), cols_(static_cast<std::size_t>(cols)), matrix_(true) {}
+    [[nodiscard]] constexpr bool is_matrix() const noexcept { return matrix_; }
+    [[nodiscard]] constexpr std::size_t rows() const noexcept { return rows_; }
+    [[nodiscard]] constexpr std::size_t cols() const noexcept { return matrix_ ? cols_ : 1; }
+    [[nodiscard]] constexpr std::size_t count() const noexcept { return rows_ * cols(); }
+    [[nodiscard]] std::string str() const {
+      return matrix_ ? std::to_string(rows_) + "×" + std::to_string(cols_) : std::to_string(rows_);
+    }
+
+   private:
+    std::size_t rows_ = 0, cols_ = 0;
+    bool matrix_ = false;
+  };
+
+  // "where: what: expected E, got A". `what` names the thing measured and may carry a hint:
+  // "observations (one column per agent)".
+  [[nodiscard]] static dimension_error create(std::string_view where, std::string_view what,
+                                              shape expected, shape actual) {
+    std::string m(where);
+    m.append(": ").append(what).append(": expected ").append(expected.str());
+    m.append(", got ").append(actual.str());
+    return dimension_error(m, expected, actual);
+  }
+  // A bound rather than a shape ("needs 129 dimensions, more than the 128 available"): the
+  // message is the caller's, needed and available the counts it compares.
+  [[nodiscard]] static dimension_error create(const std::string& message, std::size_t needed,
+                                              std::size_t available) {
+    return dimension_error(message, shape(needed), shape(available));
+  }
+  [[nodiscard]] const shape& expected() const noexcept { return expected_; }
+  [[nodiscard]] const shape& actual() const noexcept { return actual_; }
+  [[nodiscard]] std::size_t needed() const noexcept { return expected_.count(); }
+  [[nodiscard]] std::size_t available() const noexcept { return actual_.count(); }
 
  private:
-  std::size_t needed_;
-  std::size_t available_;
+  dimension_error(const std::string& message, shape expected, shape actual)
+      : error(message), expected_(expected), actual_(actual) {}
+  shape expected_;
+  shape actual_;
 };
 
 // A malformed tensor file (safetensors), or a stored tensor that is not what the caller asked

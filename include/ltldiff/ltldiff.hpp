@@ -5,3 +5,4 @@
 #include "ltldiff/ltlf.hpp"
 #include "ltldiff/nn.hpp"
 #include "ltldiff/spec.hpp"
+#include "ltldiff/trajectory.hpp"

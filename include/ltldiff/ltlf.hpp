@@ -7,6 +7,7 @@
 #include "ltldiff/ltlf/embedding.hpp"
 #include "ltldiff/ltlf/evaluate.hpp"
 #include "ltldiff/ltlf/formula.hpp"
+#include "ltldiff/ltlf/fwd.hpp"
 #include "ltldiff/ltlf/lint.hpp"
 #include "ltldiff/ltlf/monitor.hpp"
 #include "ltldiff/ltlf/naive.hpp"

@@ -3,6 +3,9 @@
 #pragma once
 
 #include "ltldiff/nn/activation.hpp"
+#include "ltldiff/nn/constants.hpp"
+#include "ltldiff/nn/fwd.hpp"
+#include "ltldiff/nn/metadata.hpp"
 #include "ltldiff/nn/mlp.hpp"
 #include "ltldiff/nn/mlp_io.hpp"
 #include "ltldiff/nn/optimizer.hpp"

@@ -135,6 +135,9 @@ printf 'a,b\n1,-2\n-3,4\n0.5,-1\n' >"$tmp/sig.csv"
 expect robustness 0 1 '' -- "$bin" robustness 'a U b' "$tmp/sig.csv"
 expect robustness-inf 0 '-inf' '' -- "$bin" robustness 'X X X a' "$tmp/sig.csv"
 expect robustness-bottom 0 '-7' '' -- "$bin" robustness 'X X X a' "$tmp/sig.csv" --bottom -7
+expect robustness-bottom-inf 0 '-inf' '' -- "$bin" robustness 'X X X a' "$tmp/sig.csv" --bottom -inf
+expect robustness-bad-bottom 2 '' "--bottom must be a number, not 'nan'" -- \
+  "$bin" robustness 'X X X a' "$tmp/sig.csv" --bottom nan
 expect robustness-grad 0 $'-3\na,b\n0,0\n1,0\n0,0' '' -- "$bin" robustness 'X a' "$tmp/sig.csv" --grad
 expect_match robustness-smooth 0 '^4' -- "$bin" robustness 'F b' "$tmp/sig.csv" --smooth 0.01
 expect robustness-stdin 0 '1' '' -- bash -c "\"$bin\" robustness 'F(a & !b)' - <$tmp/sig.csv"
@@ -170,6 +173,8 @@ expect generate-both 2 '' '--replay and --endpoint/--model exclude each other' -
   "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$replay" --endpoint http://127.0.0.1:9
 expect generate-bad-k 2 '' "-k must be a whole number from 1 to 100, not 'ten'" -- \
   "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$replay" -k ten
+expect generate-k-zero 2 '' "-k must be a whole number from 1 to 100, not '0'" -- \
+  "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$replay" -k 0
 printf '{"answer": "nothing useful"}\n' >"$tmp/bad.jsonl"
 expect generate-none-valid 2 '' 'no valid specification among 1 candidates' -- \
   "$bin" generate --task-file "$tasks/take_photo.txt" --replay "$tmp/bad.jsonl" -k 1

@@ -95,9 +95,9 @@ TEST_CASE("denoiser training rejects data of the wrong shape", "[diffusion][deno
   denoiser<float> net({2, 0, 1, 8, {16}, ltldiff::nn::activation::silu}, rng);
   const noise_schedule s = noise_schedule::linear(10);
   CHECK_THROWS_WITH(train(net, s, denoiser_dataset<float>{Eigen::MatrixXf::Zero(3, 4), Eigen::MatrixXf::Zero(1, 4)}, {}, rng),
-                    "denoiser training: trajectories have 3 rows, expected 2");
+                    "denoiser training: trajectory rows: expected 2, got 3");
   CHECK_THROWS_WITH(train(net, s, denoiser_dataset<float>{Eigen::MatrixXf::Zero(2, 4), Eigen::MatrixXf::Zero(2, 4)}, {}, rng),
-                    "denoiser training: conditions are 2×4, expected 1×4 or 1×1");
+                    "denoiser training: conditions (one column, or one per trajectory): expected 1×4, got 2×4");
   CHECK_THROWS_WITH(train(net, s, denoiser_dataset<float>{Eigen::MatrixXf::Zero(2, 0), Eigen::MatrixXf::Zero(1, 0)}, {}, rng),
                     "denoiser training: the dataset is empty");
 }

@@ -6,7 +6,7 @@
 
 #include "ltldiff/ltlf/embedding.hpp"
 #include "ltldiff/ltlf/parse.hpp"
-#include "toy/two_agent_task.hpp"
+#include "two_agent_task.hpp"
 
 using namespace ltldiff::diffusion;
 namespace ltlf = ltldiff::ltlf;
@@ -77,7 +77,7 @@ TEST_CASE("regressor guidance raises the satisfaction rate of a two-agent orderi
     CHECK(unguided == Approx(m.rate(m.demos)).margin(0.1));
     CHECK(with_g > unguided + 0.05);
     // Stronger guidance (ξ = 0.3, still the paper's 2ξ → 0.1ξ shape) coordinates more samples.
-    guided.guidance().xi = 0.3;
+    guided.set_options({.guidance = {.xi = 0.3}});
     std::mt19937_64 c(7);
     const double strong = m.rate(guided.sample(c, 1000, m.z, none));
     INFO("xi 0.3: " << strong);
@@ -85,8 +85,9 @@ TEST_CASE("regressor guidance raises the satisfaction rate of a two-agent orderi
   }
 
   SECTION("with the implied clean trajectory clipped to the data's range") {
-    guided.guidance().xi = 0.3;
-    base.clip_sample() = guided.clip_sample() = 1.5;  // the demonstrations lie in [−1, 1]²
+    // The demonstrations lie in [−1, 1]².
+    guided.set_options({.guidance = {.xi = 0.3}, .clip_sample = 1.5});
+    base.set_options({.clip_sample = 1.5});
     std::mt19937_64 a(7), b(7);
     const Eigen::MatrixXf u = base.sample(a, 1000, m.z, none);
     const Eigen::MatrixXf& g = guided.sample(b, 1000, m.z, none);
@@ -135,9 +136,9 @@ TEST_CASE("the sampler runs any agent count and unpacks joint samples", "[diffus
   CHECK(unguided.kind() == method::ltldiff_unguided);
   CHECK(to_string(method::ltldog_r) == "LTLDoG-R");
   CHECK_THROWS_WITH((ltlmag_sampler<small, 2>::unpack(x, 3)),
-                    "ltlmag: cannot unpack 18 rows as 3 agents of 6 numbers");
+                    "ltlmag: cannot unpack: agents (the sampler's count): expected 2, got 3");
   CHECK_THROWS_WITH(ltlmag_sampler<small>::unpack(x, 2),
-                    "ltlmag: cannot unpack 18 rows as 2 agents of 6 numbers");
+                    "ltlmag: cannot unpack: joint rows (agents × trajectory size): expected 12, got 18");
 }
 
 TEST_CASE("the sampler rejects inconsistent parts with the reason", "[diffusion][ltlmag]") {
@@ -150,17 +151,138 @@ TEST_CASE("the sampler rejects inconsistent parts with the reason", "[diffusion]
   CHECK_THROWS_WITH(two({&a, &b}, nullptr, p),
                     "ltlmag: agents 0 and 1 disagree on their conditioning (embedding or observation size)");
   CHECK_THROWS_WITH(two({&a, &wrong}, nullptr, p),
-                    "ltlmag: agent 1's policy denoises 5 numbers, the trajectory type has 6");
+                    "ltlmag: agent 1's policy's trajectory size (the type's): expected 6, got 5");
   CHECK_THROWS_WITH(two({&a, nullptr}, nullptr, p), "ltlmag: agent 1 has no policy");
-  CHECK_THROWS_WITH(two({&a, &a}, &g, p), "ltlmag: the regressor reads 10 numbers, the joint trajectory has 12");
+  CHECK_THROWS_WITH(two({&a, &a}, &g, p), "ltlmag: the regressor's joint size (agents × trajectory size): expected 12, got 10");
   CHECK_THROWS_WITH(two({&a, &a}, nullptr, reverse_plan{}), "ltlmag: the reverse plan has no steps");
   two ok({&a, &a}, nullptr, p);
   CHECK_THROWS_WITH(ok.sample(rng, 2, Eigen::MatrixXd::Zero(4, 1), Eigen::MatrixXd::Zero(1, 1)),
-                    "ltlmag: observations are 1×1, expected 1×2 (one column per agent)");
+                    "ltlmag: observations (agents·observation_size × batch, or × 1 for all samples; "
+                    "or observation_size × agents): expected 2×2, got 1×1");
   CHECK_THROWS_WITH(ok.sample(rng, 0, Eigen::MatrixXd::Zero(4, 1), Eigen::MatrixXd::Zero(1, 2)),
                     "ltlmag: the batch must have at least one sample");
   CHECK_THROWS_WITH(ok.sample(rng, 1, Eigen::MatrixXd::Zero(3, 1), Eigen::MatrixXd::Zero(1, 2)),
-                    Catch::Contains("denoiser: embedding has 3 rows"));
+                    "denoiser: embedding rows: expected 4, got 3");
   CHECK_THROWS_WITH(ok.sample(rng, 1, Eigen::MatrixXd::Zero(4, 0), Eigen::MatrixXd::Zero(1, 2)),
-                    Catch::Contains("denoiser: embedding has 0 columns, expected 1"));
+                    "denoiser: embedding columns (1 or one per sample): expected 1, got 0");
+}
+
+namespace {
+
+// Three guided, conditioned agents with one observation number each; DDIM with η = 0.5, so
+// every step draws noise.
+struct small_setup {
+  std::mt19937_64 rng{3};
+  std::vector<denoiser<double>> pi;
+  regressor<double> g{{18, 4, 8, {8}, ltldiff::nn::activation::tanh, true}, rng};
+  noise_schedule s = noise_schedule::linear(20);
+  Eigen::MatrixXd z = Eigen::MatrixXd::Constant(4, 1, 0.5);
+  small_setup() {
+    for (int n = 0; n < 3; ++n) pi.push_back(small_policy(4, rng));
+  }
+  [[nodiscard]] ltlmag_sampler<small, 3> sampler(sampler_options o = {}) const {
+    return {{&pi[0], &pi[1], &pi[2]}, &g, ddim_plan(s, 5, 0.5), o};
+  }
+};
+
+}  // namespace
+
+TEST_CASE("prepare, step and finish give the bits of sample()", "[diffusion][ltlmag]") {
+  const small_setup m;
+  const auto sampler = m.sampler({.guidance = {.xi = 0.3}, .clip_sample = 1.5});
+  const Eigen::MatrixXd obs = Eigen::MatrixXd::Ones(1, 3);
+  std::mt19937_64 a(11), b(11);
+  const Eigen::MatrixXd x = sampler.sample(a, 4, m.z, obs);
+  auto run = sampler.prepare(b, 4, m.z, obs);
+  CHECK(run.steps() == 5);
+  CHECK(run.batch() == 4);
+  while (!run.done()) {
+    const std::size_t k = run.next_step();
+    sampler.step(run, b);
+    CHECK(run.next_step() == k + 1);
+  }
+  CHECK(sampler.finish(std::move(run)) == x);
+  CHECK(a() == b());  // and the engines drew the same numbers
+
+  SECTION("a run cannot step past its end or finish early") {
+    std::mt19937_64 c(1);
+    auto s = sampler.prepare(c, 2, m.z, obs);
+    sampler.step(s, c);
+    CHECK_THROWS_WITH(sampler.finish(std::move(s)), "ltlmag: finish() after 1 of 5 steps");
+    auto t = sampler.prepare(c, 2, m.z, obs);
+    while (!t.done()) sampler.step(t, c);
+    CHECK_THROWS_WITH(sampler.step(t, c), "ltlmag: step(): all 5 steps are done");
+    const ltlmag_sampler<small, 3> other({&m.pi[0], &m.pi[1], &m.pi[2]}, &m.g, ddpm_plan(m.s));
+    auto u = sampler.prepare(c, 2, m.z, obs);
+    CHECK_THROWS_WITH(other.step(u, c), "ltlmag: step(): the state was not prepared by this sampler");
+  }
+  SECTION("runs in progress do not disturb each other") {
+    std::mt19937_64 c(11), d(5);
+    auto first = sampler.prepare(c, 4, m.z, obs);
+    auto second = sampler.prepare(d, 3, m.z, obs);
+    while (!first.done()) {
+      sampler.step(first, c);
+      if (!second.done()) sampler.step(second, d);
+    }
+    CHECK(sampler.finish(std::move(first)) == x);
+  }
+}
+
+TEST_CASE("shared observations may be given per agent or as one joint column",
+          "[diffusion][ltlmag]") {
+  const small_setup m;
+  const auto sampler = m.sampler();
+  Eigen::MatrixXd per_agent(1, 3);
+  per_agent << 0.1, -0.7, 1.3;
+  const Eigen::MatrixXd joint = per_agent.reshaped(3, 1);
+  std::mt19937_64 a(2), b(2);
+  CHECK(sampler.sample(a, 3, m.z, per_agent) == sampler.sample(b, 3, m.z, joint));
+}
+
+// Draw order with one engine per sample: sample j draws only from engines[j], exactly what a
+// one-sample run draws from that engine. The networks then run on the whole batch at once:
+// Eigen's matrix-matrix product rounds differently from its matrix-vector product, so a
+// batched sample agrees with its one-sample run to rounding, and bit for bit with itself
+// whatever the other samples of a batch of the same size are.
+TEST_CASE("per-sample observations and engines make each sample its own run",
+          "[diffusion][ltlmag]") {
+  const small_setup m;
+  const auto sampler = m.sampler();
+  constexpr Eigen::Index B = 4;
+  Eigen::MatrixXd obs(3, B);  // agents · observation_size × batch
+  obs << 0.1, -0.5, 0.9, 1.3,  //
+      -0.7, 0.2, 0.0, -1.1,    //
+      1.3, 0.4, -0.3, 0.6;
+  auto engines_from = [](std::uint64_t seed) {
+    std::vector<std::mt19937_64> e;
+    for (Eigen::Index j = 0; j < B; ++j) e.emplace_back(seed + std::uint64_t(j));
+    return e;
+  };
+  std::vector<std::mt19937_64> engines = engines_from(100);
+  const auto run = sampler.prepare(std::span(engines), m.z, obs);
+  const Eigen::MatrixXd x = sampler.sample(std::span(engines = engines_from(100)), m.z, obs);
+  for (Eigen::Index j = 0; j < B; ++j) {
+    INFO("sample " << j << ", engine seed " << 100 + j);
+    std::mt19937_64 one(100 + std::uint64_t(j)), again(100 + std::uint64_t(j));
+    // The noise is the one-sample run's, bit for bit.
+    CHECK(run.joint().col(j) == sampler.prepare(one, 1, m.z, obs.col(j)).joint().col(0));
+    const Eigen::MatrixXd single = sampler.sample(again, 1, m.z, obs.col(j));
+    CHECK((single.col(0) - x.col(j)).cwiseAbs().maxCoeff() < 1e-12);
+  }
+  SECTION("changing one sample's observation and engine leaves the others' bits") {
+    Eigen::MatrixXd other = obs;
+    other.col(2) << 5, -5, 5;
+    std::vector<std::mt19937_64> e = engines_from(100);
+    e[2].seed(999);
+    const Eigen::MatrixXd y = sampler.sample(std::span(e), m.z, other);
+    CHECK(y.col(0) == x.col(0));
+    CHECK(y.col(1) == x.col(1));
+    CHECK(y.col(3) == x.col(3));
+    CHECK(y.col(2) != x.col(2));
+  }
+  std::vector<std::mt19937_64> three = engines_from(1);
+  three.pop_back();
+  CHECK_THROWS_WITH(sampler.prepare(std::span(three), m.z, obs),
+                    "ltlmag: observations (agents·observation_size × batch, or × 1 for all "
+                    "samples; or observation_size × agents): expected 3×3, got 3×4");
 }

@@ -28,14 +28,14 @@ TEST_CASE("the factored sampling path equals the plain forward pass", "[diffusio
     const std::vector<std::size_t> t(4, steps[1]);
     CHECK((net.forward_prepared(ws, x, 1) - net.forward(x, c, t)).cwiseAbs().maxCoeff() < 1e-5f);
     CHECK_THROWS_WITH(net.forward_prepared(ws, matrix::Zero(6, 2), 1),
-                      "conditioned network: prepared for 4 samples, given 2");
+                      "conditioned network: samples (as prepared): expected 4, got 2");
     CHECK_THROWS_WITH(net.forward_prepared(ws, x, 3), "conditioned network: step 3 of 3 prepared");
     std::mt19937 r2(6);
     const conditioned_network<float> other({6, 3, 8, 6, {16}, ltldiff::nn::activation::mish}, r2);
     CHECK_THROWS_WITH(other.forward_prepared(ws, x, 0),
                       "conditioned network: the workspace was not prepared by this network");
     CHECK_THROWS_WITH(net.prepare(ws, matrix::Zero(3, 0), steps),
-                      "conditioned network: conditioning is 3×0, expected 3 rows and at least one column");
+                      "conditioned network: conditioning (at least one column): expected 3×1, got 3×0");
   }
 }
 
@@ -51,9 +51,9 @@ TEST_CASE("the network input is x, then c, then the step's embedding", "[diffusi
   CHECK(in.col(1).head(3) == Eigen::Vector3f(2, 4, 9));
   CHECK(in.col(0).tail(4) == Eigen::Vector4f(0, 0, 1, 1));  // e(0) = [sin 0, sin 0, cos 0, cos 0]
   CHECK_THROWS_WITH(net.input(x, matrix::Zero(2, 1), t),
-                    "conditioned network: conditioning is 2×1, expected 1×1 or ×2");
+                    "conditioned network: conditioning (one column, or one per sample): expected 1×1, got 2×1");
   CHECK_THROWS_WITH(net.input(x, c, std::vector<std::size_t>{1}),
-                    "conditioned network: 1 steps for 2 samples");
+                    "conditioned network: steps (one per sample): expected 2, got 1");
   CHECK_THROWS_WITH(net.input(matrix::Zero(3, 2), c, t),
-                    "conditioned network: input has 3 rows, expected 2");
+                    "conditioned network: input rows: expected 2, got 3");
 }

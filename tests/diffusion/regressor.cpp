@@ -8,6 +8,7 @@
 #include "ltldiff/ltlf/parse.hpp"
 
 using namespace ltldiff::diffusion;
+using namespace ltldiff::trajectory;
 using matrix = Eigen::MatrixXd;
 
 namespace {
@@ -58,7 +59,7 @@ TEST_CASE("the regressor loss stays finite for extreme logits", "[diffusion][reg
   CHECK(loss == Approx(0.1 * 800));  // each wrong by 800 nats, mean over 2, weight 0.1
   CHECK(grad.allFinite());
   CHECK_THROWS_WITH(regressor_loss<double>(matrix::Zero(4, 2), target, sat, grad),
-                    "regressor loss: output is 4×2, target 2×2, 2 labels");
+                    "regressor loss: output (the target's shape, or one row more): expected 2×2, got 4×2");
   CHECK_THROWS_WITH(regressor_loss<double>(matrix::Zero(3, 0), matrix::Zero(2, 0), {}, grad),
                     "regressor loss: empty batch");
 }

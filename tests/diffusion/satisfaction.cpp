@@ -10,6 +10,7 @@
 #include "ltldiff/ltlf/trace.hpp"
 
 using namespace ltldiff::diffusion;
+using namespace ltldiff::trajectory;
 namespace ltlf = ltldiff::ltlf;
 
 namespace {

@@ -175,7 +175,7 @@ TEST_CASE("parameter blocks are 64-byte aligned in the flat vector", "[nn][mlp]"
 TEST_CASE("wrong shapes are rejected with the sizes named", "[nn][mlp]") {
   std::mt19937 rng(1);
   const mlp<float> net({{4, 8, 2}, activation::relu, 0}, rng);
-  CHECK_THROWS_WITH(net.forward(Eigen::MatrixXf::Zero(3, 2)), "mlp: input has 3 rows, expected 4");
+  CHECK_THROWS_WITH(net.forward(Eigen::MatrixXf::Zero(3, 2)), "mlp: input rows: expected 4, got 3");
   CHECK_THROWS_WITH(net.forward(Eigen::MatrixXf::Zero(4, 0)), "mlp: empty batch");
   CHECK_THROWS_WITH(net.forward(Eigen::MatrixXf::Zero(4, 1), Eigen::MatrixXf::Zero(1, 1)),
                     "mlp: conditioning given to a network without FiLM");
@@ -183,7 +183,7 @@ TEST_CASE("wrong shapes are rejected with the sizes named", "[nn][mlp]") {
   CHECK_THROWS_WITH(film.forward(Eigen::MatrixXf::Zero(4, 1)),
                     "mlp: the network has FiLM; pass its conditioning (3 rows)");
   CHECK_THROWS_WITH(film.forward(Eigen::MatrixXf::Zero(4, 2), Eigen::MatrixXf::Zero(3, 1)),
-                    "mlp: conditioning is 3×1, expected 3×2");
+                    "mlp: conditioning (film_dim × batch): expected 3×2, got 3×1");
   CHECK_THROWS_WITH(mlp<float>(mlp_config{{4}, activation::relu, 0}),
                     "mlp: needs at least input and output widths");
   CHECK_THROWS_WITH(mlp<float>(mlp_config{{4, 0, 2}, activation::relu, 0}), "mlp: width 1 is 0");
@@ -191,7 +191,7 @@ TEST_CASE("wrong shapes are rejected with the sizes named", "[nn][mlp]") {
   (void)net.forward(tape, Eigen::MatrixXf::Zero(4, 2));
   Eigen::VectorXf g;
   CHECK_THROWS_WITH(net.backward(tape, Eigen::MatrixXf::Zero(2, 3), g),
-                    "mlp backward: output gradient is 2×3, expected 2×2");
+                    "mlp backward: output gradient: expected 2×2, got 2×3");
 }
 
 TEST_CASE("misused workspaces, tapes and layer indices are errors, not undefined behaviour",

@@ -66,5 +66,5 @@ TEST_CASE("ema follows the weights with warm-up, then at its decay", "[nn][optim
   CHECK(plain.shadow()[0] == Approx(1.0));
   for (int i = 0; i < 200; ++i) plain.update(p);
   CHECK(plain.shadow()[0] == Approx(10.0).epsilon(1e-6));
-  CHECK_THROWS_WITH(plain.update(vector::Zero(2)), "ema: parameters have 2 entries, expected 1");
+  CHECK_THROWS_WITH(plain.update(vector::Zero(2)), "ema: parameter entries: expected 1, got 2");
 }

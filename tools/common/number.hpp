@@ -3,7 +3,6 @@
 #pragma once
 
 #include <charconv>
-#include <cmath>
 #include <concepts>
 #include <limits>
 #include <optional>
@@ -15,11 +14,21 @@ namespace ltldiff::tools {
 template <class T>
 concept number = std::integral<T> || std::floating_point<T>;
 
-// The whole of `text` as a T in [min, max] (NaN never), or nothing.
+// The widest bounds: every value of T, the infinities included.
 template <number T>
-[[nodiscard]] std::optional<T> parse_number(std::string_view text,
-                                            T min = std::numeric_limits<T>::lowest(),
-                                            T max = std::numeric_limits<T>::max()) {
+inline constexpr T lowest_number =
+    std::numeric_limits<T>::has_infinity ? -std::numeric_limits<T>::infinity()
+                                         : std::numeric_limits<T>::lowest();
+template <number T>
+inline constexpr T highest_number = std::numeric_limits<T>::has_infinity
+                                        ? std::numeric_limits<T>::infinity()
+                                        : std::numeric_limits<T>::max();
+
+// The whole of `text` as a T in [min, max] (NaN never; "inf" and "-inf" when the bounds allow
+// them), or nothing.
+template <number T>
+[[nodiscard]] std::optional<T> parse_number(std::string_view text, T min = lowest_number<T>,
+                                            T max = highest_number<T>) {
   T v{};
   const char* end = text.data() + text.size();
   const auto [p, ec] = std::from_chars(text.data(), end, v);
@@ -36,11 +45,10 @@ template <number T>
 
 // "a whole number from 1 to 100", "a number ≥ 0", "a number": what parse_number(min, max) takes.
 template <number T>
-[[nodiscard]] std::string describe_number(T min = std::numeric_limits<T>::lowest(),
-                                          T max = std::numeric_limits<T>::max()) {
+[[nodiscard]] std::string describe_number(T min = lowest_number<T>, T max = highest_number<T>) {
   std::string m = std::floating_point<T> ? "a number" : "a whole number";
-  const bool below = min != std::numeric_limits<T>::lowest();
-  const bool above = max != std::numeric_limits<T>::max();
+  const bool below = min != lowest_number<T>;
+  const bool above = max != highest_number<T>;
   if (below && above) m += " from " + format_number(min) + " to " + format_number(max);
   else if (below) m += " ≥ " + format_number(min);
   else if (above) m += " ≤ " + format_number(max);

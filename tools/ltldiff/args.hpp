@@ -83,8 +83,8 @@ ltlf::trace read_trace(const formula_input& in, const std::vector<std::string>& 
 // `text` as a number of type T within [min, max]; otherwise usage_error naming `option`
 // ("-k must be a whole number from 1 to 100, not 'ten'").
 template <tools::number T>
-T parse_number(std::string_view text, std::string_view option,
-               T min = std::numeric_limits<T>::lowest(), T max = std::numeric_limits<T>::max()) {
+T parse_number(std::string_view text, std::string_view option, T min = tools::lowest_number<T>,
+               T max = tools::highest_number<T>) {
   if (const std::optional<T> v = tools::parse_number(text, min, max)) return *v;
   throw usage_error(std::string(option) + " must be " + tools::describe_number(min, max) +
                     ", not '" + std::string(text) + "'");

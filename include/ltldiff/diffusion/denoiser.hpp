@@ -53,19 +53,14 @@ class denoiser : public detail::network_model<denoiser_config, Scalar> {
     const auto ne = static_cast<Eigen::Index>(config().embedding_size);
     const auto no = static_cast<Eigen::Index>(config().observation_size);
     if (z.rows() != ne || obs.rows() != no)
-      throw dimension_error("denoiser: embedding has " + std::to_string(z.rows()) +
-                                " rows and observation " + std::to_string(obs.rows()) +
-                                ", expected " + std::to_string(ne) + " and " + std::to_string(no),
-                            config().embedding_size + config().observation_size,
-                            static_cast<std::size_t>(z.rows() + obs.rows()));
+      throw dimension_error::create("denoiser", z.rows() != ne ? "embedding rows" : "observation rows",
+                                    z.rows() != ne ? ne : no, z.rows() != ne ? z.rows() : obs.rows());
     const Eigen::Index cols = std::max<Eigen::Index>({z.cols(), obs.cols(), 1});
     // Each part present has one column for all samples or one per sample.
     auto check_cols = [&](const Eigen::Ref<const matrix>& part, const char* what) {
       if (part.rows() > 0 && part.cols() != 1 && part.cols() != cols)
-        throw dimension_error("denoiser: " + std::string(what) + " has " +
-                                  std::to_string(part.cols()) + " columns, expected 1 or " +
-                                  std::to_string(cols),
-                              static_cast<std::size_t>(cols), static_cast<std::size_t>(part.cols()));
+        throw dimension_error::create("denoiser", std::string(what) + " columns (1 or one per sample)",
+                                      cols, part.cols());
     };
     check_cols(z, "embedding");
     check_cols(obs, "observation");
@@ -104,19 +99,13 @@ train_report train(denoiser<Scalar>& d, const noise_schedule& s, const denoiser_
   const auto nc = static_cast<Eigen::Index>(d.config().embedding_size + d.config().observation_size);
   if (M == 0) throw error("denoiser training: the dataset is empty");
   if (data.trajectories.rows() != n)
-    throw dimension_error("denoiser training: trajectories have " +
-                              std::to_string(data.trajectories.rows()) + " rows, expected " +
-                              std::to_string(n),
-                          static_cast<std::size_t>(n),
-                          static_cast<std::size_t>(data.trajectories.rows()));
+    throw dimension_error::create("denoiser training", "trajectory rows", n,
+                                  data.trajectories.rows());
   if (data.conditions.rows() != nc || (data.conditions.cols() != M && data.conditions.cols() != 1 && nc > 0))
-    throw dimension_error("denoiser training: conditions are " +
-                              std::to_string(data.conditions.rows()) + "×" +
-                              std::to_string(data.conditions.cols()) + ", expected " +
-                              std::to_string(nc) + "×" + std::to_string(M) + " or " +
-                              std::to_string(nc) + "×1",
-                          static_cast<std::size_t>(nc),
-                          static_cast<std::size_t>(data.conditions.rows()));
+    throw dimension_error::create("denoiser training",
+                                  "conditions (one column, or one per trajectory)",
+                                  {nc, data.conditions.cols() == 1 ? 1 : M},
+                                  {data.conditions.rows(), data.conditions.cols()});
   const auto B = static_cast<Eigen::Index>(o.batch);
   std::uniform_int_distribution<Eigen::Index> pick(0, M - 1);
   std::uniform_int_distribution<std::size_t> step(0, s.steps() - 1);

@@ -11,7 +11,7 @@
 #include "ltldiff/diffusion/denoiser.hpp"
 #include "ltldiff/diffusion/regressor.hpp"
 #include "ltldiff/error.hpp"
-#include "ltldiff/nn/detail/metadata.hpp"
+#include "ltldiff/nn/metadata.hpp"
 #include "ltldiff/nn/mlp_io.hpp"
 #include "ltldiff/nn/safetensors.hpp"
 
@@ -26,26 +26,29 @@ inline void put_sizes(nn::safetensors& st, const std::string& prefix, const char
 }
 
 [[nodiscard]] inline std::size_t size_of(const nn::safetensors& st, const std::string& key) {
-  return nn::detail::metadata_count(st, key, nn::detail::metadata_field(st, key, "model"));
+  return nn::metadata_count(st, key, nn::metadata_field(st, key, "model"));
 }
 
 // The MLP's architecture, after checking the file holds a model of this kind.
 [[nodiscard]] inline nn::mlp_config read_network(const nn::safetensors& st,
                                                  const std::string& prefix, const char* kind) {
-  const std::string& k = nn::detail::metadata_field(st, prefix + "kind", "model");
+  const std::string& k = nn::metadata_field(st, prefix + "kind", "model");
   if (k != kind)
-    throw error(st.source() + ": '" + prefix + "' holds a " + k + ", not a " + kind);
+    throw format_error::create(st.source(), "",
+                               "'" + prefix + "' holds a " + k + ", not a " + kind);
   nn::mlp_config m = nn::read_mlp_config(st, prefix);
   if (m.widths.size() < 2 || m.film_dim != 0)
-    throw error(st.source() + ": the " + kind + " '" + prefix + "' has an unsupported MLP");
+    throw format_error::create(st.source(), "",
+                               std::string("the ") + kind + " '" + prefix + "' has an unsupported MLP");
   return m;
 }
 
 inline void check_widths(const nn::safetensors& st, const std::string& prefix, const char* kind,
                          const network_config& built, const nn::mlp_config& stored) {
   if (built.mlp().widths != stored.widths)
-    throw error(st.source() + ": the " + kind + " '" + prefix +
-                "' sizes do not add up to its MLP's input and output widths");
+    throw format_error::create(st.source(), "",
+                               std::string("the ") + kind + " '" + prefix +
+                                   "' sizes do not add up to its MLP's input and output widths");
 }
 
 // Builds the model only after the file is known to hold all of its tensors.

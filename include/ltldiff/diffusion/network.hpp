@@ -91,10 +91,9 @@ class conditioned_network {
     const auto nc = static_cast<Eigen::Index>(config_.condition_size);
     const auto nt = static_cast<Eigen::Index>(config_.time_size);
     if (c.rows() != nc || c.cols() == 0)
-      throw dimension_error("conditioned network: conditioning is " + std::to_string(c.rows()) +
-                                "×" + std::to_string(c.cols()) + ", expected " +
-                                std::to_string(nc) + " rows and at least one column",
-                            config_.condition_size, static_cast<std::size_t>(c.rows()));
+      throw dimension_error::create("conditioned network",
+                                    "conditioning (at least one column)",
+                                    {nc, std::max<Eigen::Index>(c.cols(), 1)}, {c.rows(), c.cols()});
     const auto w = net_.weight(0);
     if (nc > 0) ws.condition.noalias() = w.middleCols(nx, nc) * c;
     else ws.condition = matrix::Zero(w.rows(), 1);
@@ -114,11 +113,8 @@ class conditioned_network {
       throw error("conditioned network: step " + std::to_string(k) + " of " +
                   std::to_string(ws.time.cols()) + " prepared");
     if (ws.condition.cols() != 1 && ws.condition.cols() != B)
-      throw dimension_error("conditioned network: prepared for " +
-                                std::to_string(ws.condition.cols()) + " samples, given " +
-                                std::to_string(B),
-                            static_cast<std::size_t>(ws.condition.cols()),
-                            static_cast<std::size_t>(B));
+      throw dimension_error::create("conditioned network", "samples (as prepared)",
+                                    ws.condition.cols(), B);
     const auto k_index = static_cast<Eigen::Index>(k);
     matrix& a = net_.first_preactivation(ws.net, B);
     a.noalias() = net_.weight(0).leftCols(x.rows()) * x;
@@ -142,9 +138,7 @@ class conditioned_network {
   }
   void check_input(Eigen::Index rows) const {
     if (rows != static_cast<Eigen::Index>(config_.input_size))
-      throw dimension_error("conditioned network: input has " + std::to_string(rows) +
-                                " rows, expected " + std::to_string(config_.input_size),
-                            config_.input_size, static_cast<std::size_t>(rows));
+      throw dimension_error::create("conditioned network", "input rows", config_.input_size, rows);
   }
   void check(const Eigen::Ref<const matrix>& x, const Eigen::Ref<const matrix>& c,
              std::size_t steps) const {
@@ -152,15 +146,12 @@ class conditioned_network {
     check_input(x.rows());
     if (c.rows() != static_cast<Eigen::Index>(config_.condition_size) ||
         (config_.condition_size > 0 && c.cols() != 1 && c.cols() != B))
-      throw dimension_error("conditioned network: conditioning is " + std::to_string(c.rows()) +
-                                "×" + std::to_string(c.cols()) + ", expected " +
-                                std::to_string(config_.condition_size) + "×1 or ×" +
-                                std::to_string(B),
-                            config_.condition_size, static_cast<std::size_t>(c.rows()));
+      throw dimension_error::create("conditioned network",
+                                    "conditioning (one column, or one per sample)",
+                                    {config_.condition_size, c.cols() == 1 ? 1 : B},
+                                    {c.rows(), c.cols()});
     if (steps != static_cast<std::size_t>(B))
-      throw dimension_error("conditioned network: " + std::to_string(steps) + " steps for " +
-                                std::to_string(B) + " samples",
-                            static_cast<std::size_t>(B), steps);
+      throw dimension_error::create("conditioned network", "steps (one per sample)", B, steps);
   }
 
   network_config config_;

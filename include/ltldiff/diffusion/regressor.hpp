@@ -73,11 +73,13 @@ Scalar regressor_loss(const Eigen::Ref<const Eigen::Matrix<Scalar, -1, -1>>& out
   const bool logit = out.rows() == n + 1;
   if (out.cols() != B || (out.rows() != n && !logit) ||
       (logit && satisfied.size() != static_cast<std::size_t>(B)))
-    throw dimension_error("regressor loss: output is " + std::to_string(out.rows()) + "×" +
-                              std::to_string(out.cols()) + ", target " + std::to_string(n) +
-                              "×" + std::to_string(B) + ", " + std::to_string(satisfied.size()) +
-                              " labels",
-                          static_cast<std::size_t>(n), static_cast<std::size_t>(out.rows()));
+  {
+    if (out.cols() != B || (out.rows() != n && !logit))
+      throw dimension_error::create("regressor loss", "output (the target's shape, or one row more)",
+                                    {n, B}, {out.rows(), out.cols()});
+    throw dimension_error::create("regressor loss", "satisfaction labels (one per sample)", B,
+                                  satisfied.size());
+  }
   d.resize(out.rows(), B);
   Scalar loss = 0;
   const Scalar inv_b = Scalar(1) / Scalar(B);
@@ -116,9 +118,8 @@ class regressor_data {
       : joints_(std::move(joints)), z_(std::move(embedding)), target_(&target), schedule_(&schedule) {
     if (joints_.cols() == 0) throw error("regressor data: no trajectories");
     if (static_cast<std::size_t>(joints_.rows()) != target.layout().size())
-      throw dimension_error("regressor data: trajectories have " + std::to_string(joints_.rows()) +
-                                " rows, the layout " + std::to_string(target.layout().size()),
-                            target.layout().size(), static_cast<std::size_t>(joints_.rows()));
+      throw dimension_error::create("regressor data", "trajectory rows (the layout's size)",
+                                    target.layout().size(), joints_.rows());
   }
 
   // The schedule and target are held by pointer: a temporary would dangle.

@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "ltldiff/diffusion/predicates.hpp"
-#include "ltldiff/diffusion/trajectory.hpp"
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/formula.hpp"
 #include "ltldiff/ltlf/robustness.hpp"
-#include "ltldiff/nn/detail/constants.hpp"
+#include "ltldiff/trajectory/predicates.hpp"
+#include "ltldiff/trajectory/traits.hpp"
+#include "ltldiff/nn/constants.hpp"
 
 namespace ltldiff::diffusion {
 
@@ -31,7 +31,7 @@ class satisfaction {
  public:
   template <class Atom>
   satisfaction(const ltlf::basic_formula_store<Atom>& store, ltlf::formula f,
-               std::vector<predicate<Scalar>> predicates, joint_layout layout,
+               std::vector<trajectory::predicate<Scalar>> predicates, trajectory::joint_layout layout,
                satisfaction_options<Scalar> options = {})
       : smooth_(store, f), exact_(store, f), predicates_(std::move(predicates)),
         layout_(layout), options_(options) {
@@ -42,7 +42,7 @@ class satisfaction {
     }
   }
 
-  [[nodiscard]] const joint_layout& layout() const noexcept { return layout_; }
+  [[nodiscard]] const trajectory::joint_layout& layout() const noexcept { return layout_; }
   [[nodiscard]] const std::vector<std::string>& names() const noexcept { return names_; }
 
   // The H × P predicate table of a joint trajectory (row-major).
@@ -66,9 +66,8 @@ class satisfaction {
   Scalar gradient(std::span<const Scalar> joint, std::span<Scalar> grad) {
     (void)signals(joint);
     if (grad.size() != joint.size())
-      throw dimension_error("satisfaction: gradient has " + std::to_string(grad.size()) +
-                                " entries, the trajectory " + std::to_string(joint.size()),
-                            joint.size(), grad.size());
+      throw dimension_error::create("satisfaction", "gradient entries (the trajectory's)",
+                                    joint.size(), grad.size());
     seeds_.resize(table_.size());
     robustness_options<Scalar> o;
     o.temperature = options_.temperature;
@@ -89,7 +88,7 @@ class satisfaction {
     Scalar sq = 0;
     for (Scalar v : g) sq += v * v;
     const Scalar n = std::sqrt(sq);
-    if (n > nn::detail::constants<Scalar>::tiny_norm)
+    if (n > nn::constants<Scalar>::tiny_norm)
       for (Scalar& v : g) v /= n;
     else
       std::fill(g.begin(), g.end(), Scalar(0));
@@ -103,15 +102,14 @@ class satisfaction {
   }
   void check(std::size_t n) const {
     if (n != layout_.size())
-      throw dimension_error("satisfaction: joint trajectory has " + std::to_string(n) +
-                                " entries, the layout " + std::to_string(layout_.size()),
-                            layout_.size(), n);
+      throw dimension_error::create("satisfaction", "joint trajectory entries (the layout's)",
+                                    layout_.size(), n);
   }
 
   ltlf::robustness_evaluator<Scalar> smooth_, exact_;
-  std::vector<predicate<Scalar>> predicates_;
+  std::vector<trajectory::predicate<Scalar>> predicates_;
   std::vector<std::string> names_;
-  joint_layout layout_;
+  trajectory::joint_layout layout_;
   satisfaction_options<Scalar> options_;
   std::vector<Scalar> table_, seeds_;
 };

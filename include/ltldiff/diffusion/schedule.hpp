@@ -93,11 +93,12 @@ void q_sample(const noise_schedule& s, const Eigen::Ref<const Eigen::Matrix<Scal
               const std::vector<std::size_t>& t, Eigen::Matrix<Scalar, -1, -1>& xt) {
   if (eps.rows() != x0.rows() || eps.cols() != x0.cols() ||
       t.size() != static_cast<std::size_t>(x0.cols()))
-    throw dimension_error("q_sample: x0 is " + std::to_string(x0.rows()) + "×" +
-                              std::to_string(x0.cols()) + ", noise " +
-                              std::to_string(eps.rows()) + "×" + std::to_string(eps.cols()) +
-                              ", " + std::to_string(t.size()) + " steps",
-                          static_cast<std::size_t>(x0.cols()), t.size());
+  {
+    if (eps.rows() != x0.rows() || eps.cols() != x0.cols())
+      throw dimension_error::create("q_sample", "noise (x0's shape)", {x0.rows(), x0.cols()},
+                                    {eps.rows(), eps.cols()});
+    throw dimension_error::create("q_sample", "steps (one per column of x0)", x0.cols(), t.size());
+  }
   xt.resize(x0.rows(), x0.cols());
   for (Eigen::Index j = 0; j < x0.cols(); ++j) {
     const std::size_t tj = t[static_cast<std::size_t>(j)];

@@ -79,7 +79,7 @@ template <class Scalar = float, class Atom>
   const detail::embedding_plan plan = detail::plan_embedding(store, f, propositions);
   const std::size_t needed = plan.size.at(plan.root.id()).dim;
   if (needed > dim)
-    throw dimension_error("embedding: the formula needs " + std::to_string(needed) +
+    throw dimension_error::create("embedding: the formula needs " + std::to_string(needed) +
                               " dimensions, more than the " + std::to_string(dim) +
                               " available",
                           needed, dim);

@@ -13,7 +13,8 @@
 #include <Eigen/Core>
 
 #include "ltldiff/error.hpp"
-#include "ltldiff/nn/detail/constants.hpp"
+#include "ltldiff/nn/constants.hpp"
+#include "ltldiff/nn/fwd.hpp"
 
 namespace ltldiff::nn {
 
@@ -43,11 +44,11 @@ template <class Derived>
 void apply_activation(activation f, Eigen::DenseBase<Derived>& a) {
   using S = typename Derived::Scalar;
   auto&& x = a.derived().array();
-  constexpr S clamp = detail::constants<S>::exp_clamp;
+  constexpr S clamp = constants<S>::exp_clamp;
   switch (f) {
     case activation::identity: return;
     case activation::relu: x = x.max(S(0)); return;
-    case activation::silu: x = x / (S(1) + (-x).min(detail::constants<S>::exp_max).exp()); return;
+    case activation::silu: x = x / (S(1) + (-x).min(constants<S>::exp_max).exp()); return;
     case activation::mish: {
       // tanh(softplus(x)) = n / (n + 2) with n = e^x (e^x + 2): one exp, no log or tanh.
       // For x > clamp the ratio is 1 to working precision and mish(x) = x.
@@ -89,12 +90,12 @@ void activation_backward(activation f, const Eigen::DenseBase<DerivedA>& pre,
   using S = typename DerivedA::Scalar;
   const auto& x = pre.derived().array();
   auto&& g = d.derived().array();
-  constexpr S clamp = detail::constants<S>::exp_clamp;
+  constexpr S clamp = constants<S>::exp_clamp;
   switch (f) {
     case activation::identity: return;
     case activation::relu: g = (x > S(0)).select(g, S(0)); return;
     case activation::silu: {
-      auto s = S(1) / (S(1) + (-x).min(detail::constants<S>::exp_max).exp());
+      auto s = S(1) / (S(1) + (-x).min(constants<S>::exp_max).exp());
       g = g * s * (S(1) + x * (S(1) - s));
       return;
     }

@@ -14,6 +14,7 @@
 
 #include "ltldiff/error.hpp"
 #include "ltldiff/nn/activation.hpp"
+#include "ltldiff/nn/fwd.hpp"
 
 namespace ltldiff::nn {
 
@@ -84,13 +85,13 @@ class mlp {
     if (config_.widths.size() < 2) throw error("mlp: needs at least input and output widths");
     for (std::size_t i = 0; i < config_.widths.size(); ++i)
       if (config_.widths[i] == 0)
-        throw dimension_error("mlp: width " + std::to_string(i) + " is 0", 1, 0);
+        throw dimension_error::create("mlp: width " + std::to_string(i) + " is 0", 1, 0);
     // Sizes are multiplied in double first: a layout past 2^40 scalars (4 TB of float) is an
     // error, never a wrapped size_t.
     std::size_t at = 0;
     auto reserve = [&](std::size_t rows, std::size_t cols) {
       if (double(at) + double(rows) * double(cols) > double(std::size_t(1) << 40))
-        throw dimension_error("mlp: more than 2^40 parameters", std::size_t(1) << 40, at);
+        throw dimension_error::create("mlp: more than 2^40 parameters", std::size_t(1) << 40, at);
       const std::size_t start = at;
       at = align(at + rows * cols);
       return start;
@@ -249,10 +250,8 @@ class mlp {
       throw error("mlp backward: the tape was not recorded by this network");
     if (dy.rows() != static_cast<Eigen::Index>(output_size()) ||
         dy.cols() != tape.input.cols())
-      throw dimension_error("mlp backward: output gradient is " + shape(dy.rows(), dy.cols()) +
-                                ", expected " + shape(static_cast<Eigen::Index>(output_size()),
-                                                      tape.input.cols()),
-                            output_size(), static_cast<std::size_t>(dy.rows()));
+      throw dimension_error::create("mlp backward", "output gradient",
+                                    {output_size(), tape.input.cols()}, {dy.rows(), dy.cols()});
     if (grad.size() != params_.size()) grad = vector::Zero(params_.size());
     if (dc != nullptr) *dc = matrix::Zero(tape.cond.rows(), tape.cond.cols());
     matrix da = dy, dh;
@@ -288,9 +287,6 @@ class mlp {
   };
 
   [[nodiscard]] static std::size_t align(std::size_t n) noexcept { return (n + 15) / 16 * 16; }
-  [[nodiscard]] static std::string shape(Eigen::Index r, Eigen::Index c) {
-    return std::to_string(r) + "×" + std::to_string(c);
-  }
 
   [[nodiscard]] Eigen::Index rows_of(std::size_t l, std::size_t block::*field) const noexcept {
     const block& b = blocks_[l];
@@ -319,17 +315,14 @@ class mlp {
 
   void check_input(Eigen::Index rows, Eigen::Index cols) const {
     if (rows != static_cast<Eigen::Index>(input_size()))
-      throw dimension_error("mlp: input has " + std::to_string(rows) + " rows, expected " +
-                                std::to_string(input_size()),
-                            input_size(), static_cast<std::size_t>(rows));
-    if (cols == 0) throw dimension_error("mlp: empty batch", 1, 0);
+      throw dimension_error::create("mlp", "input rows", input_size(), rows);
+    if (cols == 0) throw dimension_error::create("mlp: empty batch", 1, 0);
   }
   void check_cond(Eigen::Index rows, Eigen::Index cols, Eigen::Index batch) const {
     require_film(true);
     if (rows != static_cast<Eigen::Index>(config_.film_dim) || cols != batch)
-      throw dimension_error("mlp: conditioning is " + shape(rows, cols) + ", expected " +
-                                shape(static_cast<Eigen::Index>(config_.film_dim), batch),
-                            config_.film_dim, static_cast<std::size_t>(rows));
+      throw dimension_error::create("mlp", "conditioning (film_dim × batch)",
+                                    {config_.film_dim, batch}, {rows, cols});
   }
   void require_film(bool given) const {
     if (given && config_.film_dim == 0)

@@ -11,7 +11,7 @@
 
 #include "ltldiff/error.hpp"
 #include "ltldiff/nn/activation.hpp"
-#include "ltldiff/nn/detail/metadata.hpp"
+#include "ltldiff/nn/metadata.hpp"
 #include "ltldiff/nn/mlp.hpp"
 #include "ltldiff/nn/safetensors.hpp"
 
@@ -43,16 +43,23 @@ void put(safetensors& st, const mlp<Scalar>& net, const std::string& prefix = ""
 // Reads the architecture from the metadata under `prefix`.
 [[nodiscard]] inline mlp_config read_mlp_config(const safetensors& st, const std::string& prefix = "") {
   mlp_config c;
-  const std::string_view widths = detail::metadata_field(st, prefix + "widths", "MLP");
+  const std::string_view widths = metadata_field(st, prefix + "widths", "MLP");
   for (std::size_t at = 0;;) {
     const std::size_t comma = std::min(widths.find(',', at), widths.size());
-    c.widths.push_back(detail::metadata_count(st, prefix + "widths", widths.substr(at, comma - at)));
+    c.widths.push_back(metadata_count(st, prefix + "widths", widths.substr(at, comma - at)));
     if (comma == widths.size()) break;
     at = comma + 1;
   }
-  c.hidden = parse_activation(detail::metadata_field(st, prefix + "activation", "MLP"));
-  c.film_dim = detail::metadata_count(st, prefix + "film_dim",
-                                      detail::metadata_field(st, prefix + "film_dim", "MLP"));
+  // An unknown name is the file's fault here, not the caller's: say which file and key.
+  const std::string& act = metadata_field(st, prefix + "activation", "MLP");
+  try {
+    c.hidden = parse_activation(act);
+  } catch (const error& e) {
+    throw format_error::create(st.source(), "",
+                               "metadata '" + prefix + "activation': " + std::string(e.what()));
+  }
+  c.film_dim = metadata_count(st, prefix + "film_dim",
+                                      metadata_field(st, prefix + "film_dim", "MLP"));
   return c;
 }
 
@@ -85,8 +92,9 @@ void get(const safetensors& st, mlp<Scalar>& net, const std::string& prefix = ""
     const mlp_config stored = read_mlp_config(st, prefix);
     const mlp_config& c = net.config();
     if (stored.widths != c.widths || stored.hidden != c.hidden || stored.film_dim != c.film_dim)
-      throw error(st.source() + ": the MLP '" + prefix +
-                  "' in the file has another architecture (widths, activation or film_dim)");
+      throw format_error::create(
+          st.source(), "",
+          "the MLP '" + prefix + "' in the file has another architecture (widths, activation or film_dim)");
   }
   check_tensors<Scalar>(st, net.config(), prefix);
   for (std::size_t l = 0; l < net.layers(); ++l) {
@@ -112,7 +120,8 @@ template <class Scalar = float>
 [[nodiscard]] mlp<Scalar> load_mlp(const std::filesystem::path& file) {
   const safetensors st = read_safetensors(file);
   const mlp_config c = read_mlp_config(st);
-  if (c.widths.size() < 2) throw error(st.source() + ": an MLP needs at least two widths");
+  if (c.widths.size() < 2)
+    throw format_error::create(st.source(), "", "an MLP needs at least two widths");
   check_tensors<Scalar>(st, c);
   mlp<Scalar> net(c);
   get(st, net);

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "ltldiff/error.hpp"
+#include "ltldiff/nn/fwd.hpp"
 
 namespace ltldiff::nn {
 
@@ -48,12 +49,10 @@ class adam {
   [[nodiscard]] long steps() const noexcept { return step_; }
 
   void step(Eigen::Ref<vector> params, const Eigen::Ref<const vector>& grad) {
-    if (params.size() != m_.size() || grad.size() != m_.size())
-      throw dimension_error("adam: parameters have " + std::to_string(params.size()) +
-                                " and gradient " + std::to_string(grad.size()) +
-                                " entries, the optimiser " + std::to_string(m_.size()),
-                            static_cast<std::size_t>(m_.size()),
-                            static_cast<std::size_t>(grad.size()));
+    if (params.size() != m_.size())
+      throw dimension_error::create("adam", "parameter entries", m_.size(), params.size());
+    if (grad.size() != m_.size())
+      throw dimension_error::create("adam", "gradient entries", m_.size(), grad.size());
     const adam_options<Scalar>& o = options_;
     ++step_;
     const Scalar c1 = Scalar(1) - std::pow(o.beta1, Scalar(step_));
@@ -100,10 +99,7 @@ class ema {
 
   void update(const Eigen::Ref<const vector>& params) {
     if (params.size() != shadow_.size())
-      throw dimension_error("ema: parameters have " + std::to_string(params.size()) +
-                                " entries, expected " + std::to_string(shadow_.size()),
-                            static_cast<std::size_t>(shadow_.size()),
-                            static_cast<std::size_t>(params.size()));
+      throw dimension_error::create("ema", "parameter entries", shadow_.size(), params.size());
     const Scalar k = Scalar(updates_++);
     const Scalar d = warmup_ ? std::min(decay_, (1 + k) / (10 + k)) : decay_;
     shadow_ = d * shadow_ + (1 - d) * params;

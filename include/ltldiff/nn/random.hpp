@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include "ltldiff/nn/fwd.hpp"
+
 namespace ltldiff::nn {
 
 namespace detail {
@@ -35,7 +37,7 @@ template <class Engine>
 
 // Invariant: the buffers only cache storage; every value written depends on the engine alone,
 // so the same engine state gives the same numbers bit for bit.
-template <class Scalar = float>
+template <class Scalar>
 class normal_generator {
  public:
   using array = Eigen::Array<Scalar, Eigen::Dynamic, 1>;

@@ -27,8 +27,10 @@
 
 #include <Eigen/Core>
 
+#include "ltldiff/detail/read_file.hpp"
 #include "ltldiff/error.hpp"
 #include "ltldiff/nn/detail/safetensors_header.hpp"
+#include "ltldiff/nn/fwd.hpp"
 
 namespace ltldiff::nn {
 
@@ -404,23 +406,9 @@ inline const tensor& safetensors::checked(std::string_view name, dtype type,
 // Reads and parses a whole file; errors name it. A file that cannot be opened or read is an
 // ltldiff::error, a malformed one a format_error.
 [[nodiscard]] inline safetensors read_safetensors(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw error("cannot open safetensors file '" + name + "': Is a directory");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw error("cannot open safetensors file '" + name + "': " + std::strerror(errno));
-  std::vector<unsigned char> bytes;
-  constexpr std::size_t chunk = std::size_t{1} << 20;
-  for (;;) {
-    const std::size_t old = bytes.size();
-    bytes.resize(old + chunk);
-    in.read(reinterpret_cast<char*>(bytes.data() + old), static_cast<std::streamsize>(chunk));
-    bytes.resize(old + static_cast<std::size_t>(in.gcount()));
-    if (!in) break;
-  }
-  if (in.bad()) throw error("cannot read safetensors file '" + name + "'");
-  return parse_safetensors(bytes, name);
+  const std::string bytes = ltldiff::detail::read_file(file, "safetensors file");
+  return parse_safetensors(
+      std::span(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()), file.string());
 }
 
 // Writes `st` to `file.tmp` beside it, then renames that over `file`: a failed write leaves

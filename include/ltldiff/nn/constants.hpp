@@ -1,8 +1,11 @@
-// ltldiff/nn/detail/constants.hpp — per-scalar constants of the nn and diffusion modules.
+// ltldiff/nn/constants.hpp — per-scalar constants (float, double) shared by the nn and
+// diffusion modules: where activations clamp exp(), and the smallest norm worth normalising.
 #pragma once
 
-namespace ltldiff::nn::detail {
+namespace ltldiff::nn {
 
+// Specialised for float and double only: a tolerance picked for one precision is wrong for
+// another, so other scalars fail to compile rather than inherit one.
 template <class Scalar> struct constants;
 
 template <> struct constants<float> {
@@ -21,4 +24,4 @@ template <> struct constants<double> {
   static constexpr double tiny_norm = 1e-30;
 };
 
-}  // namespace ltldiff::nn::detail
+}  // namespace ltldiff::nn

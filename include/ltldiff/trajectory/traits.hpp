@@ -1,6 +1,6 @@
-// ltldiff/diffusion/trajectory.hpp — trajectory_traits: how generic diffusion code sees a
-// trajectory type (a horizon × dim array of scalars in one contiguous block), and the joint
-// trajectory of N agents.
+// ltldiff/trajectory/traits.hpp — trajectory_traits: how generic code (the diffusion sampler,
+// predicates, the arm world) sees a trajectory type (a horizon × dim array of scalars in one
+// contiguous block), the joint trajectory of N agents, and where each number sits in it.
 #pragma once
 
 #include <array>
@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-namespace ltldiff::diffusion {
+namespace ltldiff::trajectory {
 
 // Agent count chosen at run time.
 inline constexpr std::size_t dynamic = std::numeric_limits<std::size_t>::max();
@@ -77,4 +77,4 @@ struct joint_layout {
   }
 };
 
-}  // namespace ltldiff::diffusion
+}  // namespace ltldiff::trajectory

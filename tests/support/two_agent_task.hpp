@@ -1,5 +1,5 @@
-// examples/toy/two_agent_task.hpp — a toy two-agent point-robot task shared by the example
-// program and the tests: agent 0 drives from the origin to region A, agent 1 to region B, each
+// tests/support/two_agent_task.hpp — a toy two-agent point-robot task shared by the tests and
+// the two-agent example program: agent 0 drives from the origin to region A, agent 1 to region B, each
 // along a straight line that arrives at a random step and then waits. The specification is
 // "agent 0 reaches A before agent 1 enters B": !in_b U in_a. Each agent's demonstrations are
 // independent of the other's, so per-agent policies reproduce the timings independently and
@@ -12,9 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "ltldiff/diffusion.hpp"
-#include "ltldiff/ltlf/formula.hpp"
-#include "ltldiff/ltlf/parse.hpp"
+#include "ltldiff/trajectory.hpp"
 
 namespace toy {
 
@@ -50,14 +48,14 @@ Eigen::MatrixXf demonstrations(std::size_t count, Engine& engine) {
   return joint;
 }
 
-inline ltldiff::diffusion::joint_layout layout() {
-  return ltldiff::diffusion::joint_layout::of<trajectory>(agents);
+inline ltldiff::trajectory::joint_layout layout() {
+  return ltldiff::trajectory::joint_layout::of<trajectory>(agents);
 }
 
-inline std::vector<ltldiff::diffusion::predicate<float>> predicates() {
-  using namespace ltldiff::diffusion;
-  return {ball<float>("in_a", layout(), 0, {goal_a.x(), goal_a.y()}, radius),
-          ball<float>("in_b", layout(), 1, {goal_b.x(), goal_b.y()}, radius)};
+inline std::vector<ltldiff::trajectory::predicate<float>> predicates() {
+  namespace tj = ltldiff::trajectory;
+  return {tj::ball<float>("in_a", layout(), 0, {goal_a.x(), goal_a.y()}, radius),
+          tj::ball<float>("in_b", layout(), 1, {goal_b.x(), goal_b.y()}, radius)};
 }
 
 }  // namespace toy

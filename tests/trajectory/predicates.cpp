@@ -1,4 +1,4 @@
-#include "ltldiff/diffusion/predicates.hpp"
+#include "ltldiff/trajectory/predicates.hpp"
 
 #include <cmath>
 #include <random>
@@ -6,7 +6,7 @@
 
 #include <catch2/catch.hpp>
 
-using namespace ltldiff::diffusion;
+using namespace ltldiff::trajectory;
 
 namespace {
 
@@ -37,7 +37,7 @@ void check_gradient(const predicate<double>& p, const std::vector<double>& x, st
 
 }  // namespace
 
-TEST_CASE("the ball predicate is the signed distance to the sphere", "[diffusion][predicate]") {
+TEST_CASE("the ball predicate is the signed distance to the sphere", "[trajectory][predicate]") {
   const predicate<double> p = ball<double>("near", two_agents, 1, {1.0, 0.0}, 0.5);
   std::vector<double> x(12, 0.0);
   // Agent 1, step 2: x at index 6 + 0·3 + 2, y at 6 + 1·3 + 2.
@@ -47,15 +47,15 @@ TEST_CASE("the ball predicate is the signed distance to the sphere", "[diffusion
   CHECK(p.value(x, 2, 0, nullptr) == Approx(-1.5));
   check_gradient(p, x, 2);
   CHECK_THROWS_WITH(p.value(std::vector<double>(10, 0.0), 0, 0, nullptr),
-                    "predicate 'near': given 10 numbers at step 0, made for 12 numbers and 3 steps");
-  CHECK_THROWS_WITH(p.value(x, 3, 0, nullptr), Catch::Contains("at step 3, made for"));
+                    "predicate 'near': joint trajectory entries: expected 12, got 10");
+  CHECK_THROWS_WITH(p.value(x, 3, 0, nullptr), "predicate 'near': step 3 past the horizon of 3");
   CHECK_THROWS_WITH(ball<double>("far", two_agents, 2, {0.0, 0.0}, 1.0),
                     "predicate 'far': agent 2 of 2");
   CHECK_THROWS_WITH(ball<double>("far", two_agents, 0, {0.0, 0.0}, 1.0, 1),
                     "predicate 'far': coordinates 1..3 past the state's 2");
 }
 
-TEST_CASE("the box predicate is the signed distance to the box", "[diffusion][predicate]") {
+TEST_CASE("the box predicate is the signed distance to the box", "[trajectory][predicate]") {
   const predicate<double> p = box<double>("in", two_agents, 0, {0.0, 0.0}, {2.0, 1.0});
   std::vector<double> x(12, 0.0);
   x[1] = 0.5, x[4] = 0.25;  // step 1 inside: nearest face y = 0 at 0.25
@@ -71,7 +71,7 @@ TEST_CASE("the box predicate is the signed distance to the box", "[diffusion][pr
                     "predicate 'bad': empty box in coordinate 1");
 }
 
-TEST_CASE("random points agree with a brute-force box distance", "[diffusion][predicate]") {
+TEST_CASE("random points agree with a brute-force box distance", "[trajectory][predicate]") {
   const joint_layout one{1, 1, 2, false};
   const predicate<double> p = box<double>("in", one, 0, {-1.0, 0.0}, {1.0, 3.0});
   std::mt19937_64 rng(9);

@@ -1,4 +1,4 @@
-// ltldiff/diffusion/predicates.hpp — differentiable predicates: each maps a joint trajectory at
+// ltldiff/trajectory/predicates.hpp — differentiable predicates: each maps a joint trajectory at
 // one step to a real value (> 0: the proposition holds) and can add its gradient. Signed
 // distances to balls and boxes over any coordinates of any agent are provided.
 #pragma once
@@ -13,10 +13,10 @@
 #include <utility>
 #include <vector>
 
-#include "ltldiff/diffusion/trajectory.hpp"
+#include "ltldiff/trajectory/traits.hpp"
 #include "ltldiff/error.hpp"
 
-namespace ltldiff::diffusion {
+namespace ltldiff::trajectory {
 
 template <class Scalar>
 struct predicate {
@@ -34,21 +34,24 @@ inline void check_region(const joint_layout& l, std::size_t agent, std::size_t f
     throw error("predicate '" + name + "': agent " + std::to_string(agent) + " of " +
                 std::to_string(l.agents));
   if (k == 0 || first + k > l.dim)
-    throw dimension_error("predicate '" + name + "': coordinates " + std::to_string(first) +
-                              ".." + std::to_string(first + k) + " past the state's " +
-                              std::to_string(l.dim),
-                          first + k, l.dim);
+    throw dimension_error::create("predicate '" + name + "': coordinates " +
+                                      std::to_string(first) + ".." + std::to_string(first + k) +
+                                      " past the state's " + std::to_string(l.dim),
+                                  first + k, l.dim);
 }
 
 // The joint trajectory a predicate is given must have the layout it was made for.
 inline void check_joint(const joint_layout& l, std::size_t size, std::size_t step,
                         const std::string& name) {
   if (size != l.size() || step >= l.horizon)
-    throw dimension_error("predicate '" + name + "': given " + std::to_string(size) +
-                              " numbers at step " + std::to_string(step) + ", made for " +
-                              std::to_string(l.size()) + " numbers and " +
-                              std::to_string(l.horizon) + " steps",
-                          l.size(), size);
+  {
+    if (size != l.size())
+      throw dimension_error::create("predicate '" + name + "'", "joint trajectory entries",
+                                    l.size(), size);
+    throw dimension_error::create("predicate '" + name + "': step " + std::to_string(step) +
+                                      " past the horizon of " + std::to_string(l.horizon),
+                                  step + 1, l.horizon);
+  }
 }
 
 }  // namespace detail
@@ -83,9 +86,8 @@ template <class Scalar>
                                     std::vector<Scalar> lo, std::vector<Scalar> hi,
                                     std::size_t first = 0) {
   if (lo.size() != hi.size())
-    throw dimension_error("predicate '" + name + "': " + std::to_string(lo.size()) +
-                              " lower and " + std::to_string(hi.size()) + " upper bounds",
-                          lo.size(), hi.size());
+    throw dimension_error::create("predicate '" + name + "'", "upper bounds (one per lower bound)",
+                                  lo.size(), hi.size());
   for (std::size_t i = 0; i < lo.size(); ++i)
     if (!(lo[i] < hi[i]))
       throw error("predicate '" + name + "': empty box in coordinate " + std::to_string(i));
@@ -120,4 +122,4 @@ template <class Scalar>
           }};
 }
 
-}  // namespace ltldiff::diffusion
+}  // namespace ltldiff::trajectory
