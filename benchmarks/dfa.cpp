@@ -11,7 +11,8 @@ namespace {
 namespace lf = ltldiff::ltlf;
 
 const std::vector<ltldiff::support::paper_task>& tasks() {
-  static const auto t = ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt");
+  static const auto t =
+      ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt");
   return t;
 }
 
@@ -34,10 +35,12 @@ void BM_dfa_equivalence_paper(benchmark::State& state) {
   for (auto _ : state)
     for (const auto& t : tasks()) {
       std::string weak = t.formula;
-      for (std::size_t at; (at = weak.find(" X(")) != std::string::npos;) weak.replace(at, 3, " WX(");
+      for (std::size_t at; (at = weak.find(" X(")) != std::string::npos;)
+        weak.replace(at, 3, " WX(");
       lf::formula_store store;
       benchmark::DoNotOptimize(
-          lf::check_equivalence(store, lf::parse(store, t.formula), lf::parse(store, weak)).equivalent);
+          lf::check_equivalence(store, lf::parse(store, t.formula), lf::parse(store, weak))
+              .equivalent);
     }
 }
 
@@ -46,10 +49,13 @@ BENCHMARK(BM_dfa_equivalence_paper)->Unit(benchmark::kMillisecond);
 
 void summary(const ltldiff::bench::ratio_reporter& r) {
   if (const auto* d = r.find("BM_dfa_paper"))
-    std::printf("\nminimal DFAs of the 11 paper formulas: %.2f ms in total (target < 10 ms), %g states\n",
-                d->seconds_per_iteration * 1e3, d->counters.at("states"));
+    std::printf(
+        "\nminimal DFAs of the 11 paper formulas: %.2f ms in total (target < 10 ms), %g states\n",
+        d->seconds_per_iteration * 1e3, d->counters.at("states"));
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return ltldiff::bench::run_with_ratios(argc, argv, summary); }
+int main(int argc, char** argv) {
+  return ltldiff::bench::run_with_ratios(argc, argv, summary);
+}

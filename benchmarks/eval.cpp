@@ -11,11 +11,10 @@
 #include <string_view>
 #include <vector>
 
-
 #include "ltldiff/ltlf.hpp"
 #include "paper_formulas.hpp"
-#include "ratio_reporter.hpp"
 #include "random_formula.hpp"
+#include "ratio_reporter.hpp"
 
 namespace {
 
@@ -36,7 +35,8 @@ formula_set& get_set(int which) {
   s.name = which == 0 ? "paper" : "random";
   if (!s.formulas.empty()) return s;
   if (which == 0) {
-    for (const auto& t : ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt"))
+    for (const auto& t :
+         ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt"))
       s.formulas.push_back(lf::parse(s.store, t.formula));
   } else {
     std::mt19937_64 rng(2026);
@@ -60,8 +60,9 @@ const lf::trace& get_trace(std::size_t T) {
 }
 
 void set_counters(benchmark::State& state, double node_steps_per_iteration) {
-  state.counters["node_steps_per_s"] = benchmark::Counter(
-      node_steps_per_iteration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["node_steps_per_s"] =
+      benchmark::Counter(node_steps_per_iteration * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
 }
 
 void BM_eval_naive(benchmark::State& state) {
@@ -136,4 +137,6 @@ void print_ratios(const ltldiff::bench::ratio_reporter& r) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return ltldiff::bench::run_with_ratios(argc, argv, print_ratios); }
+int main(int argc, char** argv) {
+  return ltldiff::bench::run_with_ratios(argc, argv, print_ratios);
+}

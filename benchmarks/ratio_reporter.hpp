@@ -28,7 +28,8 @@ class ratio_reporter : public benchmark::ConsoleReporter {
     for (const Run& r : runs) {
       if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
       result& out = results_[r.benchmark_name()];
-      out.seconds_per_iteration = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
+      out.seconds_per_iteration =
+          r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
       for (const auto& [name, c] : r.counters) out.counters[name] = c.value;
     }
   }

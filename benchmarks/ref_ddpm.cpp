@@ -36,9 +36,11 @@ struct reference_models {
   noise_schedule schedule = noise_schedule::squared_cosine(100);
   matrix z = matrix::Constant(128, 1, 0.1f), obs = matrix::Constant(32, agents, 0.5f);
 
-  reference_models() : g(regressor_config{512, 128, 64, {256, 256}, ltldiff::nn::activation::mish, false}, rng) {
+  reference_models()
+      : g(regressor_config{512, 128, 64, {256, 256}, ltldiff::nn::activation::mish, false}, rng) {
     for (std::size_t n = 0; n < agents; ++n)
-      pi.emplace_back(denoiser_config{128, 128, 32, 64, {256, 256, 256}, ltldiff::nn::activation::mish}, rng);
+      pi.emplace_back(
+          denoiser_config{128, 128, 32, 64, {256, 256, 256}, ltldiff::nn::activation::mish}, rng);
     scale_output(g.network().mlp());
     for (auto& p : pi) scale_output(p.network().mlp());
   }
@@ -97,15 +99,33 @@ void floor_products(benchmark::State& state, std::size_t steps, bool factored, E
       benchmark::Counter(double(batch), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_ref_ddpm_b1(benchmark::State& s) { sample(s, ddpm_plan(models().schedule), 1); }
-void BM_ref_ddpm_b64(benchmark::State& s) { sample(s, ddpm_plan(models().schedule), 64); }
-void BM_ref_ddim10_b1(benchmark::State& s) { sample(s, ddim_plan(models().schedule, 10), 1); }
-void BM_ref_floor_b1(benchmark::State& s) { floor_products(s, 100, false, 1); }
-void BM_ref_floor_b64(benchmark::State& s) { floor_products(s, 100, false, 64); }
-void BM_ref_floor_ddim10_b1(benchmark::State& s) { floor_products(s, 10, false, 1); }
-void BM_ref_floor_factored_b1(benchmark::State& s) { floor_products(s, 100, true, 1); }
-void BM_ref_floor_factored_b64(benchmark::State& s) { floor_products(s, 100, true, 64); }
-void BM_ref_floor_factored_ddim10_b1(benchmark::State& s) { floor_products(s, 10, true, 1); }
+void BM_ref_ddpm_b1(benchmark::State& s) {
+  sample(s, ddpm_plan(models().schedule), 1);
+}
+void BM_ref_ddpm_b64(benchmark::State& s) {
+  sample(s, ddpm_plan(models().schedule), 64);
+}
+void BM_ref_ddim10_b1(benchmark::State& s) {
+  sample(s, ddim_plan(models().schedule, 10), 1);
+}
+void BM_ref_floor_b1(benchmark::State& s) {
+  floor_products(s, 100, false, 1);
+}
+void BM_ref_floor_b64(benchmark::State& s) {
+  floor_products(s, 100, false, 64);
+}
+void BM_ref_floor_ddim10_b1(benchmark::State& s) {
+  floor_products(s, 10, false, 1);
+}
+void BM_ref_floor_factored_b1(benchmark::State& s) {
+  floor_products(s, 100, true, 1);
+}
+void BM_ref_floor_factored_b64(benchmark::State& s) {
+  floor_products(s, 100, true, 64);
+}
+void BM_ref_floor_factored_ddim10_b1(benchmark::State& s) {
+  floor_products(s, 10, true, 1);
+}
 
 }  // namespace
 

@@ -21,7 +21,8 @@ struct fixture {
   std::vector<lf::robustness_evaluator<double>> evaluators;
   std::size_t nodes = 0;
   fixture() {
-    for (const auto& t : ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt")) {
+    for (const auto& t :
+         ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt")) {
       evaluators.emplace_back(store, lf::parse(store, t.formula));
       nodes += evaluators.back().code().size();
     }
@@ -65,8 +66,16 @@ void BM_robustness_gradient(benchmark::State& state) {
       static_cast<double>(paper().nodes * T * state.iterations()), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BM_robustness_forward)->Arg(1000)->Arg(10000)->ArgName("T")->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_robustness_gradient)->Arg(1000)->Arg(10000)->ArgName("T")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_robustness_forward)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->ArgName("T")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_robustness_gradient)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->ArgName("T")
+    ->Unit(benchmark::kMicrosecond);
 
 void print_ratios(const ltldiff::bench::ratio_reporter& r) {
   std::printf("\n%8s %14s %14s %16s\n", "T", "forward us", "gradient us", "gradient/forward");
@@ -75,10 +84,13 @@ void print_ratios(const ltldiff::bench::ratio_reporter& r) {
     const auto* g = r.find(std::string("BM_robustness_gradient/T:") + T);
     if (!f || !g) continue;
     std::printf("%8s %14.1f %14.1f %15.2fx\n", T, f->seconds_per_iteration * 1e6,
-                g->seconds_per_iteration * 1e6, g->seconds_per_iteration / f->seconds_per_iteration);
+                g->seconds_per_iteration * 1e6,
+                g->seconds_per_iteration / f->seconds_per_iteration);
   }
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return ltldiff::bench::run_with_ratios(argc, argv, print_ratios); }
+int main(int argc, char** argv) {
+  return ltldiff::bench::run_with_ratios(argc, argv, print_ratios);
+}

@@ -31,7 +31,8 @@ namespace dif = ltldiff::diffusion;
 namespace ltlf = ltldiff::ltlf;
 
 constexpr const char* usage =
-    "usage: ltldiff_two_agent [--seed N] [--steps N] [--samples N] [--xi X] [--clip C] [--svg FILE]\n"
+    "usage: ltldiff_two_agent [--seed N] [--steps N] [--samples N] [--xi X] [--clip C] [--svg "
+    "FILE]\n"
     "  --clip C  clip each step's implied clean trajectory to [-C, C] (0: off; default 1.5,\n"
     "            the demonstrations lie in [-1, 1]^2)\n";
 

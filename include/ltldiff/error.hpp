@@ -117,7 +117,9 @@ class dimension_error : public error {
     constexpr shape(std::integral auto count) noexcept  // implicit: a count reads as one
         : rows_(static_cast<std::size_t>(count)) {}
     constexpr shape(std::integral auto rows, std::integral auto cols) noexcept
-        : rows_(static_cast<std::size_t>(rows)), cols_(static_cast<std::size_t>(cols)), matrix_(true) {}
+        : rows_(static_cast<std::size_t>(rows)),
+          cols_(static_cast<std::size_t>(cols)),
+          matrix_(true) {}
     [[nodiscard]] constexpr bool is_matrix() const noexcept { return matrix_; }
     [[nodiscard]] constexpr std::size_t rows() const noexcept { return rows_; }
     [[nodiscard]] constexpr std::size_t cols() const noexcept { return matrix_ ? cols_ : 1; }
@@ -200,8 +202,10 @@ inline format_error format_error::create(std::string_view source, std::size_t by
     constexpr char hex[] = "0123456789ABCDEF";
     for (const char ch : s) {
       const auto c = static_cast<unsigned char>(ch);
-      if (c >= 0x20 && c != 0x7F) m += ch;
-      else m += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+      if (c >= 0x20 && c != 0x7F)
+        m += ch;
+      else
+        m += std::string("\\x") + hex[c >> 4] + hex[c & 15];
     }
   };
   append(source);

@@ -53,11 +53,11 @@ TEST_CASE("a denoiser learns a 2-D Gaussian mixture: mode weights and means",
   CHECK(log.str().find("step 3000/3000  loss ") != std::string::npos);
   const noise_schedule s = noise_schedule::squared_cosine(100);
   const auto plan = GENERATE(0, 1);
-  ltlmag_sampler<point, 1> sampler({&net}, nullptr,
-                                   plan == 0 ? ddpm_plan(s) : ddim_plan(s, 25));
+  ltlmag_sampler<point, 1> sampler({&net}, nullptr, plan == 0 ? ddpm_plan(s) : ddim_plan(s, 25));
   CHECK(sampler.kind() == method::base);
   std::mt19937_64 rng(202);
-  const Eigen::MatrixXf& x = sampler.sample(rng, 2000, Eigen::MatrixXf(0, 1), Eigen::MatrixXf(0, 1));
+  const Eigen::MatrixXf& x =
+      sampler.sample(rng, 2000, Eigen::MatrixXf(0, 1), Eigen::MatrixXf(0, 1));
   INFO((plan == 0 ? "DDPM" : "DDIM-25") << ", training seed 101, sampling seed 202");
   Eigen::Vector2f sum[2] = {Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero()};
   int count[2] = {0, 0}, stray = 0;
@@ -94,10 +94,19 @@ TEST_CASE("denoiser training rejects data of the wrong shape", "[diffusion][deno
   std::mt19937_64 rng(7);
   denoiser<float> net({2, 0, 1, 8, {16}, ltldiff::nn::activation::silu}, rng);
   const noise_schedule s = noise_schedule::linear(10);
-  CHECK_THROWS_WITH(train(net, s, denoiser_dataset<float>{Eigen::MatrixXf::Zero(3, 4), Eigen::MatrixXf::Zero(1, 4)}, {}, rng),
-                    "denoiser training: trajectory rows: expected 2, got 3");
-  CHECK_THROWS_WITH(train(net, s, denoiser_dataset<float>{Eigen::MatrixXf::Zero(2, 4), Eigen::MatrixXf::Zero(2, 4)}, {}, rng),
-                    "denoiser training: conditions (one column, or one per trajectory): expected 1×4, got 2×4");
-  CHECK_THROWS_WITH(train(net, s, denoiser_dataset<float>{Eigen::MatrixXf::Zero(2, 0), Eigen::MatrixXf::Zero(1, 0)}, {}, rng),
-                    "denoiser training: the dataset is empty");
+  CHECK_THROWS_WITH(
+      train(net, s,
+            denoiser_dataset<float>{Eigen::MatrixXf::Zero(3, 4), Eigen::MatrixXf::Zero(1, 4)}, {},
+            rng),
+      "denoiser training: trajectory rows: expected 2, got 3");
+  CHECK_THROWS_WITH(
+      train(net, s,
+            denoiser_dataset<float>{Eigen::MatrixXf::Zero(2, 4), Eigen::MatrixXf::Zero(2, 4)}, {},
+            rng),
+      "denoiser training: conditions (one column, or one per trajectory): expected 1×4, got 2×4");
+  CHECK_THROWS_WITH(
+      train(net, s,
+            denoiser_dataset<float>{Eigen::MatrixXf::Zero(2, 0), Eigen::MatrixXf::Zero(1, 0)}, {},
+            rng),
+      "denoiser training: the dataset is empty");
 }

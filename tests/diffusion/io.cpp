@@ -15,7 +15,8 @@ TEST_CASE("denoisers and regressors are rebuilt from a file alone", "[diffusion]
   nn::safetensors st;
   put(st, pi, "pi0.");
   put(st, g, "g.");
-  const auto file = std::filesystem::temp_directory_path() / "ltldiff_diffusion_io_test.safetensors";
+  const auto file =
+      std::filesystem::temp_directory_path() / "ltldiff_diffusion_io_test.safetensors";
   nn::write_safetensors(file, st);
   const nn::safetensors back = nn::read_safetensors(file);
   std::filesystem::remove(file);
@@ -37,11 +38,15 @@ TEST_CASE("reading the wrong kind of model or inconsistent sizes is an error", "
   std::mt19937_64 rng(8);
   nn::safetensors st;
   put(st, denoiser<float>({6, 0, 0, 8, {16}, nn::activation::relu}, rng), "pi.");
-  CHECK_THROWS_WITH(get_regressor<float>(st, "pi."), "<memory>: 'pi.' holds a denoiser, not a regressor");
-  CHECK_THROWS_WITH(get_denoiser<float>(st, "q."), "<memory>: no metadata 'q.kind' (not an ltldiff model?)");
+  CHECK_THROWS_WITH(get_regressor<float>(st, "pi."),
+                    "<memory>: 'pi.' holds a denoiser, not a regressor");
+  CHECK_THROWS_WITH(get_denoiser<float>(st, "q."),
+                    "<memory>: no metadata 'q.kind' (not an ltldiff model?)");
   st.metadata()["pi.observation_size"] = "3";
-  CHECK_THROWS_WITH(get_denoiser<float>(st, "pi."),
-                    "<memory>: the denoiser 'pi.' sizes do not add up to its MLP's input and output widths");
+  CHECK_THROWS_WITH(
+      get_denoiser<float>(st, "pi."),
+      "<memory>: the denoiser 'pi.' sizes do not add up to its MLP's input and output widths");
   st.metadata()["pi.observation_size"] = "x";
-  CHECK_THROWS_WITH(get_denoiser<float>(st, "pi."), "<memory>: metadata 'pi.observation_size' has a bad entry 'x'");
+  CHECK_THROWS_WITH(get_denoiser<float>(st, "pi."),
+                    "<memory>: metadata 'pi.observation_size' has a bad entry 'x'");
 }

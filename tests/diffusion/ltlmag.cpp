@@ -23,7 +23,8 @@ struct toy_models {
   Eigen::MatrixXf demos = toy::demonstrations(2000, rng);
   satisfaction<float> sat{store, f, toy::predicates(), toy::layout()};
   std::vector<denoiser<float>> pi;
-  regressor<float> g{regressor_config{2 * 16, 128, 32, {128, 128}, ltldiff::nn::activation::mish, true}, rng};
+  regressor<float> g{
+      regressor_config{2 * 16, 128, 32, {128, 128}, ltldiff::nn::activation::mish, true}, rng};
 
   toy_models() {
     const std::vector<float> e = ltlf::embed<float>(store, f, {"in_a", "in_b"}, 128);
@@ -34,8 +35,10 @@ struct toy_models {
     o.learning_rate = 1e-3;
     o.ema_decay = 0.995;
     for (std::size_t n = 0; n < toy::agents; ++n) {
-      pi.emplace_back(denoiser_config{16, 0, 0, 32, {128, 128}, ltldiff::nn::activation::mish}, rng);
-      const denoiser_dataset<float> d{demos.middleRows(Eigen::Index(16 * n), 16), Eigen::MatrixXf(0, 1)};
+      pi.emplace_back(denoiser_config{16, 0, 0, 32, {128, 128}, ltldiff::nn::activation::mish},
+                      rng);
+      const denoiser_dataset<float> d{demos.middleRows(Eigen::Index(16 * n), 16),
+                                      Eigen::MatrixXf(0, 1)};
       (void)train(pi.back(), schedule, d, o, rng);
     }
     regressor_data<float> data(demos, z, sat, schedule);
@@ -72,8 +75,8 @@ TEST_CASE("regressor guidance raises the satisfaction rate of a two-agent orderi
     std::mt19937_64 a(7), b(7);
     const double unguided = m.rate(base.sample(a, 1000, m.z, none));
     const double with_g = m.rate(guided.sample(b, 1000, m.z, none));
-    INFO("training seed 2025, sampling seed 7: unguided " << unguided << ", guided " << with_g
-         << ", demonstrations " << m.rate(m.demos));
+    INFO("training seed 2025, sampling seed 7: unguided "
+         << unguided << ", guided " << with_g << ", demonstrations " << m.rate(m.demos));
     CHECK(unguided == Approx(m.rate(m.demos)).margin(0.1));
     CHECK(with_g > unguided + 0.05);
     // Stronger guidance (ξ = 0.3, still the paper's 2ξ → 0.1ξ shape) coordinates more samples.
@@ -92,9 +95,9 @@ TEST_CASE("regressor guidance raises the satisfaction rate of a two-agent orderi
     const Eigen::MatrixXf u = base.sample(a, 1000, m.z, none);
     const Eigen::MatrixXf& g = guided.sample(b, 1000, m.z, none);
     const double unguided = m.rate(u), with_g = m.rate(g);
-    INFO("training seed 2025, sampling seed 7, clip 1.5: unguided " << unguided << ", guided "
-         << with_g << ", largest coordinates " << u.cwiseAbs().maxCoeff() << " and "
-         << g.cwiseAbs().maxCoeff());
+    INFO("training seed 2025, sampling seed 7, clip 1.5: unguided "
+         << unguided << ", guided " << with_g << ", largest coordinates " << u.cwiseAbs().maxCoeff()
+         << " and " << g.cwiseAbs().maxCoeff());
     CHECK(u.cwiseAbs().maxCoeff() <= 1.5f);
     CHECK(g.cwiseAbs().maxCoeff() < 1.6f);  // guidance moves the last step by at most 0.03
     CHECK(unguided == Approx(m.rate(m.demos)).margin(0.1));
@@ -137,8 +140,9 @@ TEST_CASE("the sampler runs any agent count and unpacks joint samples", "[diffus
   CHECK(to_string(method::ltldog_r) == "LTLDoG-R");
   CHECK_THROWS_WITH((ltlmag_sampler<small, 2>::unpack(x, 3)),
                     "ltlmag: cannot unpack: agents (the sampler's count): expected 2, got 3");
-  CHECK_THROWS_WITH(ltlmag_sampler<small>::unpack(x, 2),
-                    "ltlmag: cannot unpack: joint rows (agents × trajectory size): expected 12, got 18");
+  CHECK_THROWS_WITH(
+      ltlmag_sampler<small>::unpack(x, 2),
+      "ltlmag: cannot unpack: joint rows (agents × trajectory size): expected 12, got 18");
 }
 
 TEST_CASE("the sampler rejects inconsistent parts with the reason", "[diffusion][ltlmag]") {
@@ -148,17 +152,22 @@ TEST_CASE("the sampler rejects inconsistent parts with the reason", "[diffusion]
   regressor<double> g({10, 4, 8, {8}, ltldiff::nn::activation::tanh, false}, rng);
   const reverse_plan p = ddpm_plan(noise_schedule::linear(10));
   using two = ltlmag_sampler<small, 2>;
-  CHECK_THROWS_WITH(two({&a, &b}, nullptr, p),
-                    "ltlmag: agents 0 and 1 disagree on their conditioning (embedding or observation size)");
+  CHECK_THROWS_WITH(
+      two({&a, &b}, nullptr, p),
+      "ltlmag: agents 0 and 1 disagree on their conditioning (embedding or observation size)");
   CHECK_THROWS_WITH(two({&a, &wrong}, nullptr, p),
                     "ltlmag: agent 1's policy's trajectory size (the type's): expected 6, got 5");
   CHECK_THROWS_WITH(two({&a, nullptr}, nullptr, p), "ltlmag: agent 1 has no policy");
-  CHECK_THROWS_WITH(two({&a, &a}, &g, p), "ltlmag: the regressor's joint size (agents × trajectory size): expected 12, got 10");
-  CHECK_THROWS_WITH(two({&a, &a}, nullptr, reverse_plan{}), "ltlmag: the reverse plan has no steps");
+  CHECK_THROWS_WITH(
+      two({&a, &a}, &g, p),
+      "ltlmag: the regressor's joint size (agents × trajectory size): expected 12, got 10");
+  CHECK_THROWS_WITH(two({&a, &a}, nullptr, reverse_plan{}),
+                    "ltlmag: the reverse plan has no steps");
   two ok({&a, &a}, nullptr, p);
-  CHECK_THROWS_WITH(ok.sample(rng, 2, Eigen::MatrixXd::Zero(4, 1), Eigen::MatrixXd::Zero(1, 1)),
-                    "ltlmag: observations (agents·observation_size × batch, or × 1 for all samples; "
-                    "or observation_size × agents): expected 2×2, got 1×1");
+  CHECK_THROWS_WITH(
+      ok.sample(rng, 2, Eigen::MatrixXd::Zero(4, 1), Eigen::MatrixXd::Zero(1, 1)),
+      "ltlmag: observations (agents·observation_size × batch, or × 1 for all samples; "
+      "or observation_size × agents): expected 2×2, got 1×1");
   CHECK_THROWS_WITH(ok.sample(rng, 0, Eigen::MatrixXd::Zero(4, 1), Eigen::MatrixXd::Zero(1, 2)),
                     "ltlmag: the batch must have at least one sample");
   CHECK_THROWS_WITH(ok.sample(rng, 1, Eigen::MatrixXd::Zero(3, 1), Eigen::MatrixXd::Zero(1, 2)),
@@ -214,7 +223,8 @@ TEST_CASE("prepare, step and finish give the bits of sample()", "[diffusion][ltl
     CHECK_THROWS_WITH(sampler.step(t, c), "ltlmag: step(): all 5 steps are done");
     const ltlmag_sampler<small, 3> other({&m.pi[0], &m.pi[1], &m.pi[2]}, &m.g, ddpm_plan(m.s));
     auto u = sampler.prepare(c, 2, m.z, obs);
-    CHECK_THROWS_WITH(other.step(u, c), "ltlmag: step(): the state was not prepared by this sampler");
+    CHECK_THROWS_WITH(other.step(u, c),
+                      "ltlmag: step(): the state was not prepared by this sampler");
   }
   SECTION("runs in progress do not disturb each other") {
     std::mt19937_64 c(11), d(5);
@@ -249,7 +259,7 @@ TEST_CASE("per-sample observations and engines make each sample its own run",
   const small_setup m;
   const auto sampler = m.sampler();
   constexpr Eigen::Index B = 4;
-  Eigen::MatrixXd obs(3, B);  // agents · observation_size × batch
+  Eigen::MatrixXd obs(3, B);   // agents · observation_size × batch
   obs << 0.1, -0.5, 0.9, 1.3,  //
       -0.7, 0.2, 0.0, -1.1,    //
       1.3, 0.4, -0.3, 0.6;

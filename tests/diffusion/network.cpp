@@ -34,8 +34,9 @@ TEST_CASE("the factored sampling path equals the plain forward pass", "[diffusio
     const conditioned_network<float> other({6, 3, 8, 6, {16}, ltldiff::nn::activation::mish}, r2);
     CHECK_THROWS_WITH(other.forward_prepared(ws, x, 0),
                       "conditioned network: the workspace was not prepared by this network");
-    CHECK_THROWS_WITH(net.prepare(ws, matrix::Zero(3, 0), steps),
-                      "conditioned network: conditioning (at least one column): expected 3×1, got 3×0");
+    CHECK_THROWS_WITH(
+        net.prepare(ws, matrix::Zero(3, 0), steps),
+        "conditioned network: conditioning (at least one column): expected 3×1, got 3×0");
   }
 }
 
@@ -50,8 +51,9 @@ TEST_CASE("the network input is x, then c, then the step's embedding", "[diffusi
   REQUIRE(in.rows() == 7);
   CHECK(in.col(1).head(3) == Eigen::Vector3f(2, 4, 9));
   CHECK(in.col(0).tail(4) == Eigen::Vector4f(0, 0, 1, 1));  // e(0) = [sin 0, sin 0, cos 0, cos 0]
-  CHECK_THROWS_WITH(net.input(x, matrix::Zero(2, 1), t),
-                    "conditioned network: conditioning (one column, or one per sample): expected 1×1, got 2×1");
+  CHECK_THROWS_WITH(
+      net.input(x, matrix::Zero(2, 1), t),
+      "conditioned network: conditioning (one column, or one per sample): expected 1×1, got 2×1");
   CHECK_THROWS_WITH(net.input(x, c, std::vector<std::size_t>{1}),
                     "conditioned network: steps (one per sample): expected 2, got 1");
   CHECK_THROWS_WITH(net.input(matrix::Zero(3, 2), c, t),

@@ -40,13 +40,15 @@ TEST_CASE("the regressor loss is the paper's and its gradient is exact", "[diffu
   matrix grad;
   const double loss = regressor_loss<double>(out, target, sat, grad);
   double expected = 0;
-  for (Eigen::Index j = 0; j < B; ++j) expected += reference_loss(out.col(j), target.col(j), sat[std::size_t(j)]);
+  for (Eigen::Index j = 0; j < B; ++j)
+    expected += reference_loss(out.col(j), target.col(j), sat[std::size_t(j)]);
   CHECK(loss == Approx(expected / B));
   for (Eigen::Index i = 0; i < out.size(); ++i) {
     matrix up = out, down = out, scratch;
     up.data()[i] += 1e-6, down.data()[i] -= 1e-6;
     const double fd = (regressor_loss<double>(up, target, sat, scratch) -
-                       regressor_loss<double>(down, target, sat, scratch)) / 2e-6;
+                       regressor_loss<double>(down, target, sat, scratch)) /
+                      2e-6;
     CHECK(grad.data()[i] == Approx(fd).margin(1e-7));
   }
 }
@@ -58,8 +60,9 @@ TEST_CASE("the regressor loss stays finite for extreme logits", "[diffusion][reg
   const double loss = regressor_loss<double>(out, target, sat, grad);
   CHECK(loss == Approx(0.1 * 800));  // each wrong by 800 nats, mean over 2, weight 0.1
   CHECK(grad.allFinite());
-  CHECK_THROWS_WITH(regressor_loss<double>(matrix::Zero(4, 2), target, sat, grad),
-                    "regressor loss: output (the target's shape, or one row more): expected 2×2, got 4×2");
+  CHECK_THROWS_WITH(
+      regressor_loss<double>(matrix::Zero(4, 2), target, sat, grad),
+      "regressor loss: output (the target's shape, or one row more): expected 2×2, got 4×2");
   CHECK_THROWS_WITH(regressor_loss<double>(matrix::Zero(3, 0), matrix::Zero(2, 0), {}, grad),
                     "regressor loss: empty batch");
 }
@@ -68,7 +71,8 @@ TEST_CASE("regressor training data carries normalised targets and exact labels",
           "[diffusion][regressor]") {
   const joint_layout l{1, 4, 1, false};
   ltldiff::ltlf::formula_store s;
-  satisfaction<float> sat(s, ltldiff::ltlf::parse(s, "F high"), {ball<float>("high", l, 0, {2.0f}, 1.0f)}, l);
+  satisfaction<float> sat(s, ltldiff::ltlf::parse(s, "F high"),
+                          {ball<float>("high", l, 0, {2.0f}, 1.0f)}, l);
   const noise_schedule sched = noise_schedule::squared_cosine(50);
   Eigen::MatrixXf clean = Eigen::MatrixXf::Constant(4, 3, 2.0f);
   regressor_data<float> data(clean, Eigen::MatrixXf::Zero(8, 1), sat, sched);

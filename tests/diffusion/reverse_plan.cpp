@@ -101,7 +101,8 @@ TEST_CASE("DDIM visits evenly spaced steps, leading or trailing", "[diffusion][s
   CHECK(ddim_plan(s, 10, 0.0, spacing::trailing).timesteps() ==
         std::vector<std::size_t>{99, 89, 79, 69, 59, 49, 39, 29, 19, 9});
   CHECK(ddim_plan(s, 3).timesteps() == std::vector<std::size_t>{66, 33, 0});
-  CHECK(ddim_plan(s, 3, 0.0, spacing::trailing).timesteps() == std::vector<std::size_t>{99, 66, 33});
+  CHECK(ddim_plan(s, 3, 0.0, spacing::trailing).timesteps() ==
+        std::vector<std::size_t>{99, 66, 33});
   CHECK_THROWS_WITH(ddim_plan(s, 101), "ddim: 101 steps requested, the schedule has 100");
   CHECK_THROWS_WITH(ddim_plan(s, 0), "ddim: 0 steps requested, the schedule has 100");
   CHECK_THROWS_WITH(ddim_plan(s, 10, 1.5), "ddim: eta must be in [0, 1]");

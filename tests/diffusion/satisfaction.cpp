@@ -26,8 +26,7 @@ std::vector<predicate<double>> regions() {
 
 TEST_CASE("the satisfaction gradient agrees with finite differences", "[diffusion][satisfaction]") {
   ltlf::formula_store s;
-  satisfaction<double> sat(s, ltlf::parse(s, "!b U a & F G b"), regions(), layout2,
-                           {0.1, -10.0});
+  satisfaction<double> sat(s, ltlf::parse(s, "!b U a & F G b"), regions(), layout2, {0.1, -10.0});
   std::mt19937_64 rng(21);
   std::normal_distribution<double> d(0.0, 1.0);
   INFO("seed 21");

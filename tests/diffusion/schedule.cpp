@@ -54,6 +54,7 @@ TEST_CASE("q_sample gives x_t the mean and variance of q(x_t | x_0)", "[diffusio
   const double m = xt.mean(), v = (xt.array() - m).square().mean();
   CHECK(m == Approx(2.0 * std::sqrt(s.alpha_bar(40))).epsilon(0.02));
   CHECK(v == Approx(1 - s.alpha_bar(40)).epsilon(0.03));
-  CHECK_THROWS_WITH(q_sample<double>(s, x0, eps, std::vector<std::size_t>(static_cast<std::size_t>(B), 100), xt),
-                    "q_sample: step 100 is past the schedule's 100 steps");
+  CHECK_THROWS_WITH(
+      q_sample<double>(s, x0, eps, std::vector<std::size_t>(static_cast<std::size_t>(B), 100), xt),
+      "q_sample: step 100 is past the schedule's 100 steps");
 }

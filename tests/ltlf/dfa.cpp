@@ -29,9 +29,10 @@ TEST_CASE("known minimal automata", "[ltlf][dfa]") {
   CHECK(size("G a") == 3);  // start, all a so far (accepting), broken (sink)
   const dfa d = to_dfa(s, parse(s, "F a"));
   CHECK_FALSE(d.accepting(0));
-  CHECK(d.summary() == "2 states (1 accepting), 3 edges over 1 propositions\n"
-                       "0 (initial): !a -> 0; a -> 1\n"
-                       "1 (accepting): true -> 1\n");
+  CHECK(d.summary() ==
+        "2 states (1 accepting), 3 edges over 1 propositions\n"
+        "0 (initial): !a -> 0; a -> 1\n"
+        "1 (accepting): true -> 1\n");
   CHECK(d.to_dot().find("s1 [shape=doublecircle") != std::string::npos);
 }
 
@@ -92,7 +93,8 @@ TEST_CASE("equivalence finds a shortest distinguishing trace", "[ltlf][dfa][equi
   CHECK(f.witness->length() == 1);
 }
 
-TEST_CASE("random pairs: the equivalence verdict matches the evaluator", "[ltlf][dfa][equiv][property]") {
+TEST_CASE("random pairs: the equivalence verdict matches the evaluator",
+          "[ltlf][dfa][equiv][property]") {
   std::mt19937_64 rng(12);
   formula_store s;
   int different = 0;
@@ -135,12 +137,14 @@ TEST_CASE("automaton limits are errors", "[ltlf][dfa]") {
   formula_store s;
   formula f = s.atom("a");
   for (int i = 0; i < 1000; ++i) f = s.make(op::next, f);
-  CHECK_THROWS_WITH(to_dfa(s, f), "ltlf: formula depth 1001 exceeds the automaton construction's limit of 1000");
+  CHECK_THROWS_WITH(to_dfa(s, f),
+                    "ltlf: formula depth 1001 exceeds the automaton construction's limit of 1000");
   CHECK_THROWS_WITH(to_dfa(s, parse(s, "a U b"), {"a"}),
                     "formula proposition 'b' is not among the alphabet's propositions [a]");
 }
 
-TEST_CASE("automata over one alphabet share its guards and can be compared", "[ltlf][dfa][alphabet]") {
+TEST_CASE("automata over one alphabet share its guards and can be compared",
+          "[ltlf][dfa][alphabet]") {
   formula_store s;
   const alphabet sigma({"a", "b"});
   CHECK(sigma.atoms() == std::vector<std::string>{"a", "b"});

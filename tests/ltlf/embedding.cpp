@@ -117,7 +117,8 @@ TEST_CASE("the paper's 11 formulas embed with the expected layout", "[ltlf][embe
     CHECK(used <= 128);
     CHECK(used % 8 == props.size());  // 8 per operator level plus the proposition one-hot
     // Zero padding after the used part, and something non-zero at its end.
-    CHECK(std::all_of(z.begin() + static_cast<long>(used), z.end(), [](float x) { return x == 0; }));
+    CHECK(
+        std::all_of(z.begin() + static_cast<long>(used), z.end(), [](float x) { return x == 0; }));
     CHECK(std::any_of(z.begin() + static_cast<long>(used - props.size()),
                       z.begin() + static_cast<long>(used), [](float x) { return x != 0; }));
     // The root is the flattened & of G-conjuncts: one-hot & at 4, then the mean of the
@@ -134,7 +135,8 @@ TEST_CASE("the paper's 11 formulas embed with the expected layout", "[ltlf][embe
   }
   // Pick Meat by hand: & G -> U ! p: five operator levels and 3 propositions.
   formula_store s;
-  CHECK(embedding_size(s, parse(s, tasks[0].formula), ltldiff::support::atom_names(tasks[0])) == 43);
+  CHECK(embedding_size(s, parse(s, tasks[0].formula), ltldiff::support::atom_names(tasks[0])) ==
+        43);
 }
 
 TEST_CASE("float and double embeddings agree", "[ltlf][embedding]") {

@@ -29,12 +29,24 @@ class definitional {
     const std::size_t T = tr_.length();
     bool v = false;
     switch (f.kind()) {
-      case op::true_: v = true; break;
-      case op::false_: v = false; break;
-      case op::atom: v = tr_.get(*tr_.find(s_.atom_name(f)), i); break;
-      case op::not_: v = !sat(f[0], i); break;
-      case op::next: v = i + 1 < T && sat(f[0], i + 1); break;
-      case op::weak_next: v = i + 1 >= T || sat(f[0], i + 1); break;
+      case op::true_:
+        v = true;
+        break;
+      case op::false_:
+        v = false;
+        break;
+      case op::atom:
+        v = tr_.get(*tr_.find(s_.atom_name(f)), i);
+        break;
+      case op::not_:
+        v = !sat(f[0], i);
+        break;
+      case op::next:
+        v = i + 1 < T && sat(f[0], i + 1);
+        break;
+      case op::weak_next:
+        v = i + 1 >= T || sat(f[0], i + 1);
+        break;
       case op::eventually:
         for (std::size_t k = i; k < T && !v; ++k) v = sat(f[0], k);
         break;
@@ -42,7 +54,9 @@ class definitional {
         v = true;
         for (std::size_t k = i; k < T && v; ++k) v = sat(f[0], k);
         break;
-      case op::until: v = until(f[0], f[1], i); break;
+      case op::until:
+        v = until(f[0], f[1], i);
+        break;
       case op::weak_until:
         v = until(f[0], f[1], i);
         if (!v) {  // or G a
@@ -59,10 +73,18 @@ class definitional {
           if (released) break;
         }
         break;
-      case op::and_: v = sat(f[0], i) && sat(f[1], i); break;
-      case op::or_: v = sat(f[0], i) || sat(f[1], i); break;
-      case op::implies: v = !sat(f[0], i) || sat(f[1], i); break;
-      case op::equiv: v = sat(f[0], i) == sat(f[1], i); break;
+      case op::and_:
+        v = sat(f[0], i) && sat(f[1], i);
+        break;
+      case op::or_:
+        v = sat(f[0], i) || sat(f[1], i);
+        break;
+      case op::implies:
+        v = !sat(f[0], i) || sat(f[1], i);
+        break;
+      case op::equiv:
+        v = sat(f[0], i) == sat(f[1], i);
+        break;
     }
     memo[i] = v;
     return v;

@@ -71,8 +71,8 @@ TEST_CASE("lint over the paper's 11 specifications", "[ltlf][lint][paper]") {
     INFO(t.task() << ":\n" << r.to_string());
     CHECK(r.unused_propositions.empty());
     CHECK_FALSE(r.valid);
-    const bool unsat = t.task() == "Two Robots Stack Cube" || t.task() == "Three Robots Stack Cube" ||
-                       t.task() == "Take Photo";
+    const bool unsat = t.task() == "Two Robots Stack Cube" ||
+                       t.task() == "Three Robots Stack Cube" || t.task() == "Take Photo";
     CHECK(r.unsatisfiable == unsat);
     if (unsat) CHECK(r.weak_next_repairs);
     findings[t.task()] = r.to_string();

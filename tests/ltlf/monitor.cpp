@@ -19,7 +19,8 @@ std::string verdicts(std::string_view f, std::string_view tr) {
   formula_store s;
   dfa_monitor m(to_dfa(s, parse(s, f), {"a", "b"}));
   std::string out;
-  for (verdict v : m.run(parse_trace_string(tr, {"a", "b"}))) out += std::string(to_string(v)) + " ";
+  for (verdict v : m.run(parse_trace_string(tr, {"a", "b"})))
+    out += std::string(to_string(v)) + " ";
   return out;
 }
 
@@ -92,7 +93,9 @@ TEST_CASE("the progression monitor agrees with the DFA monitor", "[ltlf][monitor
     for (std::uint64_t l : letters) {
       const verdict d = dm.step(l), p = pm.step(l);
       // The same verdict on the prefix as it stands...
-      const auto ok = [](verdict v) { return v == verdict::satisfied || v == verdict::presumably_satisfied; };
+      const auto ok = [](verdict v) {
+        return v == verdict::satisfied || v == verdict::presumably_satisfied;
+      };
       REQUIRE(ok(d) == ok(p));
       // ...and whenever progression proves permanence, the DFA proves the same.
       if (p == verdict::satisfied || p == verdict::violated) {

@@ -29,11 +29,11 @@ TEST_CASE("naive evaluator follows the LTLf semantics table", "[ltlf][naive]") {
   CHECK(verdicts("F b", "a;b;a") == "110");
   CHECK(verdicts("G a", "a;a,b;b;a") == "0001");
   CHECK(verdicts("a U b", "a;a;b;a;") == "11100");
-  CHECK(verdicts("a U b", "a;a;a") == "000");   // b never comes
-  CHECK(verdicts("a W b", "a;a;a") == "111");   // ... which W allows
+  CHECK(verdicts("a U b", "a;a;a") == "000");  // b never comes
+  CHECK(verdicts("a W b", "a;a;a") == "111");  // ... which W allows
   CHECK(verdicts("a W b", "a;;a") == "001");
   CHECK(verdicts("a R b", "b;b;a,b;") == "1110");
-  CHECK(verdicts("a R b", "b;b;b") == "111");   // b to the end releases nothing: fine
+  CHECK(verdicts("a R b", "b;b;b") == "111");  // b to the end releases nothing: fine
   CHECK(verdicts("a R b", "b;a;b") == "001");
   CHECK(verdicts("a -> b", "a;b;a,b;") == "0111");
   CHECK(verdicts("a <-> b", "a;b;a,b;") == "0011");

@@ -67,7 +67,7 @@ const std::vector<expectation> expectations = {
       "p1;p1,p2;p3"}},
     {"Two Robots Stack Cube",
      {},  // unsatisfiable: see the exhaustive test below
-     {// the intended run: blue cube placed, red grasped, red stacked — still violated
+     {    // the intended run: blue cube placed, red grasped, red stacked — still violated
       "p1;p1,p2;p1,p3,p4,p5", "{};p1;p1,p2;p1,p2,p3,p4,p5"}},
     {"Camera Alignment",
      // object and camera in place with the sides grasped, then aligned with the grasp released
@@ -95,7 +95,8 @@ const std::vector<expectation> expectations = {
 };
 
 const std::vector<ltldiff::support::paper_task>& tasks() {
-  static const auto t = ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt");
+  static const auto t =
+      ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt");
   return t;
 }
 

@@ -109,30 +109,35 @@ TEST_CASE("errors carry the byte offset and a caret line", "[ltlf][parse]") {
   CHECK(message("a b") ==
         "ltlf parse error at byte 2: expected an operator or ')', found proposition 'b'\n"
         "  a b\n    ^");
-  CHECK(message("") == "ltlf parse error at byte 0: expected a formula, found end of input\n"
-                       "  \n  ^");
+  CHECK(message("") ==
+        "ltlf parse error at byte 0: expected a formula, found end of input\n"
+        "  \n  ^");
   CHECK(message("a & ) b") ==
         "ltlf parse error at byte 4: expected a formula, found ')'\n  a & ) b\n      ^");
   CHECK(message("a)") == "ltlf parse error at byte 1: unmatched ')'\n  a)\n   ^");
   CHECK(message("M a") == "ltlf parse error at byte 0: unknown operator 'M'\n  M a\n  ^");
   CHECK(message("FQa") == "ltlf parse error at byte 1: unknown operator 'Q'\n  FQa\n   ^");
-  CHECK(message("XU a") == "ltlf parse error at byte 1: binary operator 'U' must stand apart "
-                           "from the letters next to it\n  XU a\n   ^");
-  CHECK(message("a UX b") == "ltlf parse error at byte 2: binary operator 'U' must stand apart "
-                             "from the letters next to it\n  a UX b\n    ^");
+  CHECK(message("XU a") ==
+        "ltlf parse error at byte 1: binary operator 'U' must stand apart "
+        "from the letters next to it\n  XU a\n   ^");
+  CHECK(message("a UX b") ==
+        "ltlf parse error at byte 2: binary operator 'U' must stand apart "
+        "from the letters next to it\n  a UX b\n    ^");
   CHECK(message("F2") == "ltlf parse error at byte 1: unexpected character '2'\n  F2\n   ^");
   CHECK(message("aU(b)") ==
         "ltlf parse error at byte 2: expected an operator or ')', found '('\n  aU(b)\n    ^");
-  CHECK(message(R"("a\q")") == "ltlf parse error at byte 2: unknown escape in quoted proposition "
-                               "(only \\\" and \\\\ are allowed)\n  \"a\\q\"\n    ^");
-  CHECK(message("a @ b") ==
-        "ltlf parse error at byte 2: unexpected character '@'\n  a @ b\n    ^");
+  CHECK(message(R"("a\q")") ==
+        "ltlf parse error at byte 2: unknown escape in quoted proposition "
+        "(only \\\" and \\\\ are allowed)\n  \"a\\q\"\n    ^");
+  CHECK(message("a @ b") == "ltlf parse error at byte 2: unexpected character '@'\n  a @ b\n    ^");
   CHECK(message("F \"meat") ==
         "ltlf parse error at byte 2: unterminated quoted proposition\n  F \"meat\n    ^");
-  CHECK(message("F \"\"") == "ltlf parse error at byte 2: empty quoted proposition\n  F \"\"\n    ^");
+  CHECK(message("F \"\"") ==
+        "ltlf parse error at byte 2: empty quoted proposition\n  F \"\"\n    ^");
   CHECK(message("a U\n  1") ==
         "ltlf parse error at byte 6: unexpected character '1'\n    1\n    ^");
-  CHECK(message("p\xC3\xA9") == "ltlf parse error at byte 1: unexpected byte 0xC3\n  p\xC3\xA9\n   ^");
+  CHECK(message("p\xC3\xA9") ==
+        "ltlf parse error at byte 1: unexpected byte 0xC3\n  p\xC3\xA9\n   ^");
   CHECK(message("\"\xC3\xA9\" ! b") ==
         "ltlf parse error at byte 5: expected an operator or ')', found '!'\n"
         "  \"\xC3\xA9\" ! b\n      ^");

@@ -39,8 +39,8 @@ TEST_CASE("parse(print(f)) == f for random formulas", "[ltlf][print][property]")
   INFO("seed " << seed);
   std::mt19937_64 rng(seed);
   formula_store s;
-  const std::vector<std::string> atoms{"a", "b2", "_c", "meat grasped", "x\"y\\z", "true", "U",
-                                      "isUp", "pUq", "Fp", "two\nlines"};
+  const std::vector<std::string> atoms{"a", "b2",   "_c",  "meat grasped", "x\"y\\z",   "true",
+                                       "U", "isUp", "pUq", "Fp",           "two\nlines"};
   for (int i = 0; i < 500; ++i) {
     const formula f = ltldiff::support::random_formula(s, rng, 7, atoms);
     const std::string minimal = to_string(s, f);

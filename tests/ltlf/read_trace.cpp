@@ -41,7 +41,8 @@ TEST_CASE("CSV errors name source, line and column", "[ltlf][read_trace]") {
                     "t.csv:2:5: expected 2 values, found 3");
   CHECK_THROWS_WITH(parse_trace_csv("a,b,a\n", "t.csv"),
                     "t.csv:1:5: duplicate proposition 'a' (also column 1)");
-  CHECK_THROWS_WITH(parse_trace_csv("a,,b\n", "t.csv"), "t.csv:1:3: empty proposition name in the header");
+  CHECK_THROWS_WITH(parse_trace_csv("a,,b\n", "t.csv"),
+                    "t.csv:1:3: empty proposition name in the header");
   CHECK_THROWS_WITH(parse_trace_csv("a,b\n", "t.csv"),
                     "t.csv:2:1: no steps after the header (an empty trace has no verdict)");
   CHECK_THROWS_WITH(parse_trace_csv("", "t.csv"), "t.csv:1:1: missing header row");
@@ -100,19 +101,25 @@ TEST_CASE("compact notation over given propositions: the alphabet is the union",
 TEST_CASE("quoted names read as in formulas", "[ltlf][read_trace]") {
   CHECK(parse_trace_string(R"("say \"hi\" \\ bye")").propositions()[0] == R"(say "hi" \ bye)");
   CHECK(parse_trace_string("\"two\nlines\";b").propositions()[0] == "two\nlines");
-  CHECK_THROWS_WITH(parse_trace_string(R"(b;"a\q")"),
-                    R"(<trace>:1:5: unknown escape in quoted proposition (only \" and \\ are allowed))");
+  CHECK_THROWS_WITH(
+      parse_trace_string(R"(b;"a\q")"),
+      R"(<trace>:1:5: unknown escape in quoted proposition (only \" and \\ are allowed))");
   CHECK_THROWS_WITH(parse_trace_string("\"\""), "<trace>:1:1: empty quoted proposition");
   // Line and column count from the last line break before the place, inside quotes too.
-  CHECK_THROWS_WITH(parse_trace_string("\"a\nb\" c"), "<trace>:2:4: expected ',' or ';', found character 'c'");
+  CHECK_THROWS_WITH(parse_trace_string("\"a\nb\" c"),
+                    "<trace>:2:4: expected ',' or ';', found character 'c'");
 }
 
 TEST_CASE("compact notation errors name line and column", "[ltlf][read_trace]") {
-  CHECK_THROWS_WITH(parse_trace_string(""), "<trace>:1:1: empty trace (an empty trace has no verdict)");
-  CHECK_THROWS_WITH(parse_trace_string("  \n "), "<trace>:2:2: empty trace (an empty trace has no verdict)");
+  CHECK_THROWS_WITH(parse_trace_string(""),
+                    "<trace>:1:1: empty trace (an empty trace has no verdict)");
+  CHECK_THROWS_WITH(parse_trace_string("  \n "),
+                    "<trace>:2:2: empty trace (an empty trace has no verdict)");
   CHECK_THROWS_WITH(parse_trace_string("a,;b"), "<trace>:1:3: expected a proposition after ','");
-  CHECK_THROWS_WITH(parse_trace_string("a;B"), "<trace>:1:3: expected a proposition name, found character 'B'");
-  CHECK_THROWS_WITH(parse_trace_string("a b"), "<trace>:1:3: expected ',' or ';', found character 'b'");
+  CHECK_THROWS_WITH(parse_trace_string("a;B"),
+                    "<trace>:1:3: expected a proposition name, found character 'B'");
+  CHECK_THROWS_WITH(parse_trace_string("a b"),
+                    "<trace>:1:3: expected ',' or ';', found character 'b'");
   CHECK_THROWS_WITH(parse_trace_string("{a;b"), "<trace>:1:3: expected '}'");
   CHECK_THROWS_WITH(parse_trace_string("a}"), "<trace>:1:2: unmatched '}'");
   CHECK_THROWS_WITH(parse_trace_string("\"ab"), "<trace>:1:1: unterminated quoted proposition");

@@ -90,7 +90,8 @@ TEST_CASE("robustness is sound: its sign decides the Boolean verdict",
       for (std::size_t p = 0; p < 3; ++p)
         if (v[t * 3 + p] > 0) tr.set(p, t);
     robustness_evaluator<double> r(s, f);
-    const std::vector<double> rho = r.values_at_each_step(signal_view<double>::row_major(v.data(), T, props));
+    const std::vector<double> rho =
+        r.values_at_each_step(signal_view<double>::row_major(v.data(), T, props));
     const std::vector<bool> sat = holds_at_each_step(s, f, tr);
     INFO(to_string(s, f) << " on " << to_string(tr));
     for (std::size_t t = 0; t < T; ++t) {
@@ -163,7 +164,8 @@ TEST_CASE("gradients match central finite differences", "[ltlf][robustness][grad
   CHECK(checked > 150);
 }
 
-TEST_CASE("exact gradients are subgradients that select one argument", "[ltlf][robustness][gradient]") {
+TEST_CASE("exact gradients are subgradients that select one argument",
+          "[ltlf][robustness][gradient]") {
   formula_store s;
   robustness_evaluator<double> r(s, parse(s, "F(a & b)"));
   const std::vector<std::string> ab{"a", "b"};
@@ -189,11 +191,14 @@ TEST_CASE("signals CSV: names, numbers, errors with line and column", "[ltlf][ro
   CHECK(t.propositions == std::vector<std::string>{"a", "b c"});
   CHECK(t.values == std::vector<double>{0.5, -1e-3, 2, inf});
   CHECK(t.steps() == 2);
-  CHECK_THROWS_WITH(parse_signals_csv("a,b\n1,x\n", "s.csv"), "s.csv:2:3: expected a number for 'b', found 'x'");
-  CHECK_THROWS_WITH(parse_signals_csv("a,b\n1\n", "s.csv"), "s.csv:2:2: expected 2 values, found 1");
+  CHECK_THROWS_WITH(parse_signals_csv("a,b\n1,x\n", "s.csv"),
+                    "s.csv:2:3: expected a number for 'b', found 'x'");
+  CHECK_THROWS_WITH(parse_signals_csv("a,b\n1\n", "s.csv"),
+                    "s.csv:2:2: expected 2 values, found 1");
   CHECK_THROWS_WITH(parse_signals_csv("a,b\n", "s.csv"),
                     "s.csv:2:1: no steps after the header (an empty signal has no value)");
-  CHECK_THROWS_WITH(parse_signals_csv("a,b\nnan,1\n", "s.csv"), "s.csv:2:1: expected a number for 'a', found 'nan'");
+  CHECK_THROWS_WITH(parse_signals_csv("a,b\nnan,1\n", "s.csv"),
+                    "s.csv:2:1: expected a number for 'a', found 'nan'");
 }
 
 TEST_CASE("float robustness agrees with double", "[ltlf][robustness]") {
@@ -204,6 +209,9 @@ TEST_CASE("float robustness agrees with double", "[ltlf][robustness]") {
   const std::vector<float> vf(v.begin(), v.end());
   robustness_evaluator<double> rd(s, f);
   robustness_evaluator<float> rf(s, f);
-  CHECK(rf.value(signal_view<float>::row_major(vf.data(), 10, props), {.temperature = 0.1f, .bottom = -2}) ==
-        Approx(rd.value(signal_view<double>::row_major(v.data(), 10, props), {.temperature = 0.1, .bottom = -2})).epsilon(1e-4));
+  CHECK(rf.value(signal_view<float>::row_major(vf.data(), 10, props),
+                 {.temperature = 0.1f, .bottom = -2}) ==
+        Approx(rd.value(signal_view<double>::row_major(v.data(), 10, props),
+                        {.temperature = 0.1, .bottom = -2}))
+            .epsilon(1e-4));
 }

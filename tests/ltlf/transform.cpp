@@ -20,7 +20,8 @@ const std::vector<std::string> props{"a", "b", "c"};
 // tree (fine at the depths of random formulas): X → WX, a -> b → !a | b, atom a → atom c.
 formula reference_rewrite(formula_store& s, formula f) {
   switch (f.arity()) {
-    case 0: return f.is(op::atom) && s.atom_of(f) == "a" ? s.atom("c") : f;
+    case 0:
+      return f.is(op::atom) && s.atom_of(f) == "a" ? s.atom("c") : f;
     case 1: {
       const formula x = reference_rewrite(s, f[0]);
       return s.make(f.is(op::next) ? op::weak_next : f.kind(), x);
@@ -60,9 +61,8 @@ TEST_CASE("the identity transform returns the same node and builds nothing", "[l
     const formula f = ltldiff::support::random_formula(s, rng, 6, props);
     const std::size_t nodes = s.size();
     CHECK(transform(s, f, [](formula g) { return g; }) == f);
-    CHECK(transform_operands(f, [&](formula g, formula a, formula b) {
-            return with_operands(s, g, a, b);
-          }) == f);
+    CHECK(transform_operands(
+              f, [&](formula g, formula a, formula b) { return with_operands(s, g, a, b); }) == f);
     CHECK(s.size() == nodes);
   }
 }
@@ -109,9 +109,11 @@ TEST_CASE("copy between stores with renaming round-trips", "[ltlf][transform][co
   for (int i = 0; i < 200; ++i) {
     const formula f = ltldiff::support::random_formula(from, rng, 6, props);
     formula_store to;
-    const formula g = copy(from, f, to, [&](const std::string& a) { return to.atom(std::string("x_").append(a)); });
+    const formula g = copy(
+        from, f, to, [&](const std::string& a) { return to.atom(std::string("x_").append(a)); });
     for (const std::string& a : to.atoms()) CHECK(a.rfind("x_", 0) == 0);
-    const formula back = copy(to, g, from, [&](const std::string& a) { return from.atom(a.substr(2)); });
+    const formula back =
+        copy(to, g, from, [&](const std::string& a) { return from.atom(a.substr(2)); });
     REQUIRE(back == f);
     // Without renaming, the text is the same in both stores.
     formula_store plain;
@@ -126,13 +128,15 @@ TEST_CASE("copy may map an atom to any formula of the target store", "[ltlf][tra
     return a == "a" ? parse(to, "x & y") : to.atom(a);
   });
   CHECK(to_string(to, g) == "G(x & y -> F b)");
-  CHECK_THROWS_WITH((void)copy(from, f, to, [&](const std::string& a) -> formula {
-                      throw ltldiff::error(std::string("unknown ").append(a));
-                    }),
+  CHECK_THROWS_WITH((void)copy(from, f, to,
+                               [&](const std::string& a) -> formula {
+                                 throw ltldiff::error(std::string("unknown ").append(a));
+                               }),
                     "unknown a");
 }
 
-TEST_CASE("conjuncts and disjuncts flatten nested chains left to right", "[ltlf][transform][junction]") {
+TEST_CASE("conjuncts and disjuncts flatten nested chains left to right",
+          "[ltlf][transform][junction]") {
   formula_store s;
   const auto names = [&](const std::vector<formula>& xs) {
     std::string out;
@@ -162,7 +166,8 @@ TEST_CASE("junction of no, one and many operands", "[ltlf][transform][junction]"
   CHECK(make_or(s, many) == parse(s, "a | (b | c) | G d"));
   CHECK(conjuncts(make_and(s, many)) == many);
   CHECK(junction(s, op::and_, many) == make_and(s, many));
-  CHECK_THROWS_WITH((void)junction(s, op::until, many), "ltlf: junction() builds '&' or '|' chains, not 'U'");
+  CHECK_THROWS_WITH((void)junction(s, op::until, many),
+                    "ltlf: junction() builds '&' or '|' chains, not 'U'");
 }
 
 TEST_CASE("100,000-deep formulas transform, copy and flatten without recursion",
@@ -172,9 +177,8 @@ TEST_CASE("100,000-deep formulas transform, copy and flatten without recursion",
   const formula f = tower(s, op::next, n);
   REQUIRE(f.depth() == n + 1);
   CHECK(transform(s, f, [](formula g) { return g; }) == f);
-  const formula weak = transform(s, f, [&](formula g) {
-    return g.is(op::next) ? s.make(op::weak_next, g[0]) : g;
-  });
+  const formula weak =
+      transform(s, f, [&](formula g) { return g.is(op::next) ? s.make(op::weak_next, g[0]) : g; });
   CHECK(weak == tower(s, op::weak_next, n));
   formula_store other;
   const formula c = copy(s, f, other);

@@ -11,11 +11,16 @@ namespace {
 // Reference definitions, written the textbook way.
 double reference(activation f, double x) {
   switch (f) {
-    case activation::identity: return x;
-    case activation::relu: return x > 0 ? x : 0;
-    case activation::silu: return x / (1 + std::exp(-x));
-    case activation::mish: return x * std::tanh(std::log1p(std::exp(x)));
-    case activation::tanh: return std::tanh(x);
+    case activation::identity:
+      return x;
+    case activation::relu:
+      return x > 0 ? x : 0;
+    case activation::silu:
+      return x / (1 + std::exp(-x));
+    case activation::mish:
+      return x * std::tanh(std::log1p(std::exp(x)));
+    case activation::tanh:
+      return std::tanh(x);
   }
   return 0;
 }
@@ -60,8 +65,8 @@ TEST_CASE("mish and silu stay finite and exact far out in float", "[nn][activati
 }
 
 TEST_CASE("activation names round-trip and unknown names are rejected", "[nn][activation]") {
-  for (activation a : {activation::identity, activation::relu, activation::silu,
-                       activation::mish, activation::tanh})
+  for (activation a : {activation::identity, activation::relu, activation::silu, activation::mish,
+                       activation::tanh})
     CHECK(parse_activation(to_string(a)) == a);
   CHECK_THROWS_WITH(parse_activation("gelu"),
                     "unknown activation 'gelu' (expected identity, relu, silu, mish or tanh)");

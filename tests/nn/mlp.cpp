@@ -5,7 +5,6 @@
 
 #include <catch2/catch.hpp>
 
-
 using namespace ltldiff::nn;
 using matrix = Eigen::MatrixXd;
 using vector = Eigen::VectorXd;
@@ -34,7 +33,8 @@ mlp<double> random_net(mlp_config cfg, unsigned seed) {
   for (std::size_t l = 0; l < net.layers(); ++l) {
     for (Eigen::Index i = 0; i < net.bias(l).size(); ++i) net.bias(l)[i] = d(rng);
     if (net.film(l)) {
-      for (Eigen::Index i = 0; i < net.film_weight(l).size(); ++i) net.film_weight(l).data()[i] = d(rng);
+      for (Eigen::Index i = 0; i < net.film_weight(l).size(); ++i)
+        net.film_weight(l).data()[i] = d(rng);
       for (Eigen::Index i = 0; i < net.film_bias(l).size(); ++i) net.film_bias(l)[i] = d(rng);
     }
   }
@@ -62,8 +62,10 @@ TEST_CASE("mlp backward agrees with finite differences for every layer and activ
   const matrix* cp = film > 0 ? &c : nullptr;
 
   mlp_tape<double> tape;
-  if (film > 0) (void)net.forward(tape, x, c);
-  else (void)net.forward(tape, x);
+  if (film > 0)
+    (void)net.forward(tape, x, c);
+  else
+    (void)net.forward(tape, x);
   vector grad;
   matrix dx, dc;
   net.backward(tape, w, grad, &dx, film > 0 ? &dc : nullptr);

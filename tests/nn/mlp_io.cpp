@@ -1,7 +1,7 @@
 #include "ltldiff/nn/mlp_io.hpp"
 
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <random>
 
 #include <catch2/catch.hpp>
@@ -48,22 +48,27 @@ TEST_CASE("loading into the wrong architecture names the tensor", "[nn][mlp_io]"
   CHECK_THROWS_WITH(get(st, other),
                     "<memory>: tensor 'layers.0.weight': has shape [4, 3], expected [5, 3]");
   mlp<double> wide(mlp_config{{3, 4, 2}, activation::relu, 0});
-  CHECK_THROWS_WITH(get(st, wide), "<memory>: tensor 'layers.0.weight': has dtype F32, expected F64");
+  CHECK_THROWS_WITH(get(st, wide),
+                    "<memory>: tensor 'layers.0.weight': has dtype F32, expected F64");
   st.metadata() = metadata;
-  CHECK_THROWS_WITH(get(st, other),
-                    "<memory>: the MLP '' in the file has another architecture (widths, activation or film_dim)");
+  CHECK_THROWS_WITH(
+      get(st, other),
+      "<memory>: the MLP '' in the file has another architecture (widths, activation or film_dim)");
   for (const char* bad : {"3,x", "3,-1", "3,+4", "3, 4", "3,", "3,99999999999999999999"}) {
     st.metadata()["widths"] = bad;
-    CHECK_THROWS_WITH(read_mlp_config(st), Catch::Contains("<memory>: metadata 'widths' has a bad entry '"));
+    CHECK_THROWS_WITH(read_mlp_config(st),
+                      Catch::Contains("<memory>: metadata 'widths' has a bad entry '"));
   }
   st.metadata()["widths"] = "3,4,2";
   st.metadata()["film_dim"] = "";
   CHECK_THROWS_WITH(read_mlp_config(st), "<memory>: metadata 'film_dim' has a bad entry ''");
-  CHECK_THROWS_WITH(read_mlp_config(safetensors{}), "<memory>: no metadata 'widths' (not an ltldiff MLP?)");
+  CHECK_THROWS_WITH(read_mlp_config(safetensors{}),
+                    "<memory>: no metadata 'widths' (not an ltldiff MLP?)");
   mlp<float> tanh_net(mlp_config{{3, 4, 2}, activation::tanh, 0});
   st.metadata()["film_dim"] = "0";
-  CHECK_THROWS_WITH(get(st, tanh_net),
-                    "<memory>: the MLP '' in the file has another architecture (widths, activation or film_dim)");
+  CHECK_THROWS_WITH(
+      get(st, tanh_net),
+      "<memory>: the MLP '' in the file has another architecture (widths, activation or film_dim)");
 }
 
 TEST_CASE("a file that declares a huge network but holds no tensors is refused before allocating",
@@ -74,6 +79,7 @@ TEST_CASE("a file that declares a huge network but holds no tensors is refused b
   st.metadata()["film_dim"] = "0";
   const auto file = std::filesystem::temp_directory_path() / "ltldiff_mlp_io_huge.safetensors";
   write_safetensors(file, st);
-  CHECK_THROWS_WITH(load_mlp<float>(file), Catch::Contains("tensor 'layers.0.weight': no such tensor"));
+  CHECK_THROWS_WITH(load_mlp<float>(file),
+                    Catch::Contains("tensor 'layers.0.weight': no such tensor"));
   std::filesystem::remove(file);
 }

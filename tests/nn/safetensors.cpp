@@ -31,7 +31,9 @@ bytes file_of(std::string_view header, std::string_view data = {}) {
   return file_with_length(header.size(), std::string(header) + std::string(data));
 }
 
-safetensors parse(const bytes& b) { return parse_safetensors(b, "t.st"); }
+safetensors parse(const bytes& b) {
+  return parse_safetensors(b, "t.st");
+}
 
 // One F32 [2] tensor "x" at [0, 8], the entry most error cases start from.
 constexpr std::string_view x_entry = R"({"dtype":"F32","shape":[2],"data_offsets":[0,8]})";
@@ -61,7 +63,9 @@ std::string f32_bytes(std::initializer_list<float> values) {
   return s;
 }
 
-bytes as_bytes(std::string_view s) { return bytes(s.begin(), s.end()); }
+bytes as_bytes(std::string_view s) {
+  return bytes(s.begin(), s.end());
+}
 
 }  // namespace
 
@@ -151,8 +155,7 @@ TEST_CASE("put_vector stores shape [n]; put_matrix stores a vector as [n, 1]",
                     "<memory>: tensor 'm': put_vector needs a vector, got a 2x3 matrix");
 }
 
-TEST_CASE("float and double tensors and metadata survive bytes and files",
-          "[nn][safetensors]") {
+TEST_CASE("float and double tensors and metadata survive bytes and files", "[nn][safetensors]") {
   Eigen::MatrixXf wf(3, 4);
   Eigen::MatrixXd wd(2, 5);
   for (Eigen::Index i = 0; i < wf.size(); ++i) wf(i) = 0.25f * static_cast<float>(i) - 1.0f;
@@ -164,7 +167,7 @@ TEST_CASE("float and double tensors and metadata survive bytes and files",
   st.put_matrix("layers.1.weight", wd);
   st.put_vector("layers.0.bias", bf);
   st.put_vector("layers.1.bias", bd);
-  st.add("half", tensor{dtype::f16, {2}, {0x00, 0x3C, 0x00, 0xC0}});   // 1, -2
+  st.add("half", tensor{dtype::f16, {2}, {0x00, 0x3C, 0x00, 0xC0}});  // 1, -2
   st.add("brain", tensor{dtype::bf16, {1}, {0x80, 0x3F}});            // 1
   st.add("scalar", tensor{dtype::f64, {}, bytes(8, 0)});
   st.add("nothing", tensor{dtype::f32, {0, 3}, {}});
@@ -211,12 +214,11 @@ TEST_CASE("the writer orders tensors widest dtype first, then by name, each alig
   st.add("d", tensor{dtype::bf16, {1}, {0, 0}});
   const bytes b = to_bytes(st);
   const std::string header(b.begin() + 8, b.begin() + 8 + static_cast<std::ptrdiff_t>(b[0]));
-  CHECK(header ==
-        R"({"b":{"dtype":"F64","shape":[1],"data_offsets":[0,8]},)"
-        R"("a":{"dtype":"F32","shape":[3],"data_offsets":[8,20]},)"
-        R"("d":{"dtype":"BF16","shape":[1],"data_offsets":[20,22]},)"
-        R"("c":{"dtype":"F16","shape":[1],"data_offsets":[22,24]}})"
-        "     ");
+  CHECK(header == R"({"b":{"dtype":"F64","shape":[1],"data_offsets":[0,8]},)"
+                  R"("a":{"dtype":"F32","shape":[3],"data_offsets":[8,20]},)"
+                  R"("d":{"dtype":"BF16","shape":[1],"data_offsets":[20,22]},)"
+                  R"("c":{"dtype":"F16","shape":[1],"data_offsets":[22,24]}})"
+                  "     ");
   CHECK((8 + header.size()) % 8 == 0);
 }
 
@@ -335,14 +337,13 @@ TEST_CASE("a tensor entry must have exactly dtype, shape and data_offsets, well 
       "t.st: byte 22: tensor 'x': unsupported dtype 'I64' (supported: F16, BF16, F32, F64)");
 }
 
-TEST_CASE("names and metadata keys are unique; metadata values are strings",
-          "[nn][safetensors]") {
-  CHECK_THROWS_WITH(parse(file_of(R"({"x":)" + std::string(x_entry) + R"(,"x":)" +
-                                      std::string(x_entry) + "}")),
-                    "t.st: byte 62: tensor 'x': duplicate tensor name");
+TEST_CASE("names and metadata keys are unique; metadata values are strings", "[nn][safetensors]") {
+  CHECK_THROWS_WITH(
+      parse(file_of(R"({"x":)" + std::string(x_entry) + R"(,"x":)" + std::string(x_entry) + "}")),
+      "t.st: byte 62: tensor 'x': duplicate tensor name");
   // "\u0078" is "x": names compare decoded.
   CHECK_THROWS_WITH(parse(file_of(R"({"x":)" + std::string(x_entry) + R"(,"\u0078":)" +
-                                      std::string(x_entry) + "}")),
+                                  std::string(x_entry) + "}")),
                     "t.st: byte 62: tensor 'x': duplicate tensor name");
   CHECK_THROWS_WITH(parse(file_of(R"({"__metadata__":{},"__metadata__":{}})")),
                     "t.st: byte 27: duplicate '__metadata__'");
@@ -357,8 +358,8 @@ TEST_CASE("names and metadata keys are unique; metadata values are strings",
 TEST_CASE("byte counts must match dtype and shape, without overflow, inside the buffer",
           "[nn][safetensors]") {
   CHECK_THROWS_WITH(
-      parse(file_of(
-          R"({"x":{"dtype":"F32","shape":[4611686018427387904,4],"data_offsets":[0,8]}})")),
+      parse(
+          file_of(R"({"x":{"dtype":"F32","shape":[4611686018427387904,4],"data_offsets":[0,8]}})")),
       "t.st: byte 36: tensor 'x': F32 [4611686018427387904, 4] is too large: its byte count "
       "overflows 64-bit integers");
   CHECK_THROWS_WITH(
@@ -387,23 +388,20 @@ TEST_CASE("the tensors must tile the buffer: no overlap, no hole, no trailing by
                     R"("b":{"dtype":"F32","shape":[2],"data_offsets":[4,12]}})",
                     std::string(12, '\0'))),
       "t.st: byte 108: tensor 'b': data_offsets [4, 12] overlap tensor 'a' at [0, 8]");
-  CHECK_THROWS_WITH(
-      parse(file_of(R"({"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]},)"
-                    R"("b":{"dtype":"F32","shape":[2],"data_offsets":[12,20]}})",
-                    std::string(20, '\0'))),
-      "t.st: byte 125: buffer bytes 8 to 12 belong to no tensor");
-  CHECK_THROWS_WITH(
-      parse(file_of(R"({"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}})",
-                    std::string(12, '\0'))),
-      "t.st: byte 70: 4 trailing bytes belong to no tensor");
+  CHECK_THROWS_WITH(parse(file_of(R"({"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]},)"
+                                  R"("b":{"dtype":"F32","shape":[2],"data_offsets":[12,20]}})",
+                                  std::string(20, '\0'))),
+                    "t.st: byte 125: buffer bytes 8 to 12 belong to no tensor");
+  CHECK_THROWS_WITH(parse(file_of(R"({"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}})",
+                                  std::string(12, '\0'))),
+                    "t.st: byte 70: 4 trailing bytes belong to no tensor");
   CHECK_THROWS_WITH(parse(file_of("{}", "abc")),
                     "t.st: byte 10: 3 trailing bytes belong to no tensor");
   // Any order in the header; empty tensors may sit anywhere on the tiling.
-  const safetensors st =
-      parse(file_of(R"({"b":{"dtype":"F32","shape":[1],"data_offsets":[4,8]},)"
-                    R"("e":{"dtype":"F32","shape":[0],"data_offsets":[4,4]},)"
-                    R"("a":{"dtype":"F32","shape":[1],"data_offsets":[0,4]}})",
-                    f32_bytes({1, 2})));
+  const safetensors st = parse(file_of(R"({"b":{"dtype":"F32","shape":[1],"data_offsets":[4,8]},)"
+                                       R"("e":{"dtype":"F32","shape":[0],"data_offsets":[4,4]},)"
+                                       R"("a":{"dtype":"F32","shape":[1],"data_offsets":[0,4]}})",
+                                       f32_bytes({1, 2})));
   CHECK(st.get_vector<float>("a", 1)(0) == 1.0f);
   CHECK(st.get_vector<float>("b", 1)(0) == 2.0f);
 }
@@ -435,8 +433,8 @@ TEST_CASE("any one corrupted header byte is accepted or is a format_error, never
   const bytes full = to_bytes(st);
   std::size_t refused = 0;
   for (std::size_t i = 0; i < full.size(); ++i)
-    for (const unsigned char c : {0x00, 0x20, 0x22, 0x2C, 0x2D, 0x30, 0x39, 0x3A, 0x5B, 0x5C,
-                                  0x5D, 0x7B, 0x7D, 0x80, 0xFF}) {
+    for (const unsigned char c : {0x00, 0x20, 0x22, 0x2C, 0x2D, 0x30, 0x39, 0x3A, 0x5B, 0x5C, 0x5D,
+                                  0x7B, 0x7D, 0x80, 0xFF}) {
       bytes b = full;
       b[i] = c;
       try {
@@ -552,9 +550,9 @@ TEST_CASE("a failed write leaves the existing file untouched", "[nn][safetensors
 
   SECTION("the temporary file cannot be created") {
     std::filesystem::create_directory(dir / "model.safetensors.tmp");
-    CHECK_THROWS_WITH(write_safetensors(path, new_st),
-                      "cannot write safetensors file '" + path.string() + "': cannot create '" +
-                          path.string() + ".tmp': Is a directory");
+    CHECK_THROWS_WITH(write_safetensors(path, new_st), "cannot write safetensors file '" +
+                                                           path.string() + "': cannot create '" +
+                                                           path.string() + ".tmp': Is a directory");
     CHECK(slurp(path) == before);
   }
   SECTION("the directory is not writable") {

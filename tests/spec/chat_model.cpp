@@ -21,7 +21,8 @@ struct reply {
 };
 
 std::string content(std::string_view text) {
-  return nlohmann::json{{"choices", {{{"message", {{"role", "assistant"}, {"content", text}}}}}}}.dump();
+  return nlohmann::json{{"choices", {{{"message", {{"role", "assistant"}, {"content", text}}}}}}}
+      .dump();
 }
 
 // A chat server that answers each request with the next scripted reply and records requests.
@@ -110,14 +111,16 @@ TEST_CASE("server errors are retried with backoff, client errors are not", "[spe
   }
   SECTION("500 every time") {
     fake_server s({{500, "boom", 0ms}, {500, "boom", 0ms}, {500, "boom", 0ms}});
-    CHECK_THROWS_WITH(chat_model(endpoint(s))("s", "u"),
-                      "chat model: " + s.url() + "/v1/chat/completions: HTTP 500: boom (after 3 attempts)");
+    CHECK_THROWS_WITH(
+        chat_model(endpoint(s))("s", "u"),
+        "chat model: " + s.url() + "/v1/chat/completions: HTTP 500: boom (after 3 attempts)");
     CHECK(s.requests() == 3);
   }
   SECTION("401 at once") {
     fake_server s({{401, "bad key", 0ms}});
-    CHECK_THROWS_WITH(chat_model(endpoint(s))("s", "u"),
-                      "chat model: " + s.url() + "/v1/chat/completions: HTTP 401: bad key (after 1 attempt)");
+    CHECK_THROWS_WITH(
+        chat_model(endpoint(s))("s", "u"),
+        "chat model: " + s.url() + "/v1/chat/completions: HTTP 401: bad key (after 1 attempt)");
     CHECK(s.requests() == 1);
   }
 }
@@ -127,8 +130,9 @@ TEST_CASE("malformed replies are clear errors", "[spec][chat]") {
   chat_model m(endpoint(s));
   CHECK_THROWS_WITH(m("s", "u"), Catch::StartsWith("chat model: malformed reply from " + s.url() +
                                                    "/v1/chat/completions: not JSON"));
-  CHECK_THROWS_WITH(m("s", "u"), "chat model: malformed reply from " + s.url() +
-                                     "/v1/chat/completions: no string at choices[0].message.content");
+  CHECK_THROWS_WITH(m("s", "u"),
+                    "chat model: malformed reply from " + s.url() +
+                        "/v1/chat/completions: no string at choices[0].message.content");
 }
 
 TEST_CASE("a reply slower than the timeout fails after the attempts", "[spec][chat]") {
@@ -136,30 +140,37 @@ TEST_CASE("a reply slower than the timeout fails after the attempts", "[spec][ch
   chat_endpoint e = endpoint(s);
   e.timeout = 150ms;
   e.attempts = 2;
-  CHECK_THROWS_WITH(chat_model(e)("s", "u"),
-                    "chat model: " + s.url() + "/v1/chat/completions: no reply within 150 ms (after 2 attempts)");
+  CHECK_THROWS_WITH(
+      chat_model(e)("s", "u"),
+      "chat model: " + s.url() + "/v1/chat/completions: no reply within 150 ms (after 2 attempts)");
 }
 
 TEST_CASE("bad endpoints are refused up front", "[spec][chat]") {
   chat_endpoint e;
-  CHECK_THROWS_WITH(chat_model(e), "chat model: no base URL (set --endpoint or LTLDIFF_LLM_BASE_URL)");
+  CHECK_THROWS_WITH(chat_model(e),
+                    "chat model: no base URL (set --endpoint or LTLDIFF_LLM_BASE_URL)");
   e.base_url = "ftp://x";
   e.model = "m";
-  CHECK_THROWS_WITH(chat_model(e), "chat model: base URL 'ftp://x' must start with http:// or https://");
+  CHECK_THROWS_WITH(chat_model(e),
+                    "chat model: base URL 'ftp://x' must start with http:// or https://");
   e.base_url = "http://127.0.0.1:1";  // nothing listens on port 1
   e.attempts = 1;
   CHECK_THROWS_WITH(chat_model(e)("s", "u"), Catch::Contains("request failed"));
 }
 
-TEST_CASE("generation over HTTP: malformed, wrong, failing and slow answers", "[spec][chat][generate]") {
+TEST_CASE("generation over HTTP: malformed, wrong, failing and slow answers",
+          "[spec][chat][generate]") {
   const std::string good =
       R"({"task": "Lift", "propositions": ["item grasped", "item lifted"], "ltl_formula": "G(p1 -> F p2) & F p1"})";
   fake_server s({
-      {200, content("```json\n" + good + "\n```"), 0ms},               // 1 kept
-      {200, content(R"({"task": "Lift",, })"), 0ms},                     // 2 malformed JSON
-      {200, content(R"({"task": "Lift", "propositions": ["a"], "ltl_formula": "F b"})"), 0ms},  // 3 wrong
-      {500, "overloaded", 0ms}, {500, "overloaded", 0ms},              // 4 fails twice...
-      {200, content(good), 600ms}, {200, content(good), 600ms},       // 5 ...and is too slow twice
+      {200, content("```json\n" + good + "\n```"), 0ms},  // 1 kept
+      {200, content(R"({"task": "Lift",, })"), 0ms},      // 2 malformed JSON
+      {200, content(R"({"task": "Lift", "propositions": ["a"], "ltl_formula": "F b"})"),
+       0ms},  // 3 wrong
+      {500, "overloaded", 0ms},
+      {500, "overloaded", 0ms},  // 4 fails twice...
+      {200, content(good), 600ms},
+      {200, content(good), 600ms},  // 5 ...and is too slow twice
   });
   chat_endpoint e = endpoint(s);
   e.timeout = 300ms;

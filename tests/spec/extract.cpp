@@ -20,6 +20,7 @@ TEST_CASE("the JSON object is found in fences, text and nesting", "[spec][extrac
 
 TEST_CASE("answers without a complete object give a reason", "[spec][extract]") {
   CHECK(extract_json_object("I cannot help with that.").reason == "no JSON object in the answer");
-  CHECK(extract_json_object(R"({"a": {"b": 1})").reason == "the JSON object in the answer is not closed");
+  CHECK(extract_json_object(R"({"a": {"b": 1})").reason ==
+        "the JSON object in the answer is not closed");
   CHECK_FALSE(extract_json_object("").ok());
 }

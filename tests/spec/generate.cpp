@@ -38,16 +38,17 @@ struct scripted_model {
 scripted_model ten_candidates() {
   scripted_model m;
   m.answers = {
-      "```json\n" + spec_json("G(p1 -> F p2)") + "\n```",                     // 1 kept, group 1
-      "Here you go: " + spec_json("G(!p1 | F p2)") + " Hope it helps.",          // 2 kept, ≡ 1
-      R"({"task": "Lift", "propositions": ["item grasped"], "ltl_formula": "F p1",})",  // 3 bad JSON
-      spec_json("F p3"),                                                        // 4 undeclared
-      spec_json("G(p1 -> F p2)"),                                               // 5 duplicate of 1
-      spec_json("p1 U p2"),                                                     // 6 kept, group 2
-      "I think the task is about lifting.",                                     // 7 no JSON
-      spec_json("p2 U p1", R"(["item lifted", "item grasped"])"),               // 8 duplicate of 6
-      spec_json("G(p1 -> F p2) & (p1 | !p1)"),                                  // 9 kept, ≡ 1
-      "THROW",                                                                  // 10 model fails
+      "```json\n" + spec_json("G(p1 -> F p2)") + "\n```",                // 1 kept, group 1
+      "Here you go: " + spec_json("G(!p1 | F p2)") + " Hope it helps.",  // 2 kept, ≡ 1
+      R"({"task": "Lift", "propositions": ["item grasped"], "ltl_formula": "F p1",})",  // 3 bad
+                                                                                        // JSON
+      spec_json("F p3"),                                           // 4 undeclared
+      spec_json("G(p1 -> F p2)"),                                  // 5 duplicate of 1
+      spec_json("p1 U p2"),                                        // 6 kept, group 2
+      "I think the task is about lifting.",                        // 7 no JSON
+      spec_json("p2 U p1", R"(["item lifted", "item grasped"])"),  // 8 duplicate of 6
+      spec_json("G(p1 -> F p2) & (p1 | !p1)"),                     // 9 kept, ≡ 1
+      "THROW",                                                     // 10 model fails
   };
   return m;
 }
@@ -65,8 +66,8 @@ TEST_CASE("every candidate is validated and reported", "[spec][generate]") {
   const auto& c = r.report.candidates;
   REQUIRE(c.size() == 10);
   using s = candidate_status;
-  const std::vector<s> status{s::kept, s::kept, s::rejected, s::rejected, s::duplicate,
-                              s::kept, s::rejected, s::duplicate, s::kept, s::rejected};
+  const std::vector<s> status{s::kept, s::kept,     s::rejected,  s::rejected, s::duplicate,
+                              s::kept, s::rejected, s::duplicate, s::kept,     s::rejected};
   for (std::size_t i = 0; i < 10; ++i) CHECK(c[i].status == status[i]);
   CHECK(c[2].reason ==
         "candidate 3:1:74: malformed JSON: syntax error while parsing object key - unexpected "
@@ -131,15 +132,17 @@ TEST_CASE("ties between groups go to the shortest formula", "[spec][generate]") 
 
 TEST_CASE("unsatisfiable and valid candidates are rejected with the reason", "[spec][generate]") {
   scripted_model m;
-  m.answers = {spec_json("G p1 & F !p1"), spec_json("G(p1 -> X p1) & F p1"), spec_json("F p1 | G !p1 | F p2"),
-               spec_json("F p1 & F p2")};
+  m.answers = {spec_json("G p1 & F !p1"), spec_json("G(p1 -> X p1) & F p1"),
+               spec_json("F p1 | G !p1 | F p2"), spec_json("F p1 & F p2")};
   generate_options o;
   o.k = 4;
   const generation_result r = generate_spec("Task: Lift", m, o);
   const auto& c = r.report.candidates;
-  CHECK(c[0].reason == "unsatisfiable: no finite trace satisfies it (its minimal DFA accepts nothing)");
-  CHECK(c[1].reason == "unsatisfiable: no finite trace satisfies it (its minimal DFA accepts nothing); "
-                       "reading X as WX would make it satisfiable");
+  CHECK(c[0].reason ==
+        "unsatisfiable: no finite trace satisfies it (its minimal DFA accepts nothing)");
+  CHECK(c[1].reason ==
+        "unsatisfiable: no finite trace satisfies it (its minimal DFA accepts nothing); "
+        "reading X as WX would make it satisfiable");
   CHECK(c[2].reason == "valid: every finite trace satisfies it (it constrains nothing)");
   REQUIRE(r.spec);
   CHECK(r.report.chosen == 4);

@@ -42,7 +42,8 @@ TEST_CASE("a specification parses and resolves its atoms", "[spec]") {
   task_spec s = task_spec::parse(pick_meat);
   CHECK(s.task() == "Pick Meat");
   CHECK(s.propositions().size() == 3);
-  CHECK(s.atoms() == std::vector<std::string>{"meat_grasped", "meat_lifted", "meat_reaches_target_height"});
+  CHECK(s.atoms() ==
+        std::vector<std::string>{"meat_grasped", "meat_lifted", "meat_reaches_target_height"});
   CHECK(s.formula_string() ==
         "G(!meat_reaches_target_height -> !meat_reaches_target_height U meat_grasped) & "
         "G(meat_grasped -> X F meat_lifted) & G(meat_lifted -> F meat_reaches_target_height)");
@@ -51,7 +52,8 @@ TEST_CASE("a specification parses and resolves its atoms", "[spec]") {
 
 TEST_CASE("p1..pn, quoted text and identifiers name the same atoms", "[spec]") {
   const auto with = [](std::string formula) {
-    return std::string(R"({"task": "t", "propositions": ["meat grasped", "meat lifted"], "ltl_formula": )") +
+    return std::string(
+               R"({"task": "t", "propositions": ["meat grasped", "meat lifted"], "ltl_formula": )") +
            nlohmann::json(formula).dump() + "}";
   };
   task_spec a = task_spec::parse(with("p1 U p2"));
@@ -79,7 +81,8 @@ TEST_CASE("specification errors name the field, line and column", "[spec]") {
         "s.json:1:10: field 'task': must be a string");
   CHECK(message(R"({"task": "t", "propositions": [], "ltl_formula": "F p1"})") ==
         "s.json:1:31: field 'propositions': must be a non-empty array of strings");
-  CHECK(message("{\"task\": \"t\",\n  \"propositions\": [\"a\", \"b\", \"a\"], \"ltl_formula\": \"F p1\"}") ==
+  CHECK(message("{\"task\": \"t\",\n  \"propositions\": [\"a\", \"b\", \"a\"], \"ltl_formula\": "
+                "\"F p1\"}") ==
         "s.json:2:30: field 'propositions': duplicate proposition 'a' (also proposition 1)");
   CHECK(message(R"({"task": "t", "propositions": ["A b", "a  b"], "ltl_formula": "F p1"})") ==
         "s.json:1:39: field 'propositions': propositions 1 and 2 have the same identifier 'a_b'");
@@ -108,9 +111,9 @@ TEST_CASE("specification errors name the field, line and column", "[spec]") {
 TEST_CASE("unused propositions and unknown fields are warnings by default", "[spec]") {
   task_spec s = task_spec::parse(
       R"({"task": "t", "propositions": ["a", "b"], "ltl_formula": "F p1", "note": 1})");
-  CHECK(s.warnings() == std::vector<std::string>{
-                            "proposition 2 ('b') is declared but the formula never uses it",
-                            "unknown field 'note' ignored"});
+  CHECK(s.warnings() ==
+        std::vector<std::string>{"proposition 2 ('b') is declared but the formula never uses it",
+                                 "unknown field 'note' ignored"});
 }
 
 TEST_CASE("to_json writes a specification that parses back the same", "[spec]") {
@@ -126,10 +129,10 @@ TEST_CASE("the paper's 11 task files load and match the appendix table", "[spec]
   std::size_t loaded = 0;
   for (const auto& entry : std::filesystem::directory_iterator(LTLDIFF_DATA_DIR "/specs")) {
     INFO(entry.path());
-    task_spec s = task_spec::read_file(entry.path().string(),
-                                       {.unused_propositions_are_errors = true});
-    const auto row = std::find_if(paper.begin(), paper.end(),
-                                  [&](const auto& t) { return t.name == s.task(); });
+    task_spec s =
+        task_spec::read_file(entry.path().string(), {.unused_propositions_are_errors = true});
+    const auto row =
+        std::find_if(paper.begin(), paper.end(), [&](const auto& t) { return t.name == s.task(); });
     REQUIRE(row != paper.end());
     CHECK(s.agents() == row->agents);
     CHECK(s.propositions() == row->propositions);

@@ -31,11 +31,14 @@ inline std::vector<paper_task> read_paper_formulas(const std::string& path) {
     if (eq == std::string::npos || tasks.empty())
       throw std::runtime_error(path + ":" + std::to_string(no) + ": expected 'key = value'");
     const std::string key = line.substr(0, eq), value = line.substr(eq + 3);
-    if (key == "agents") tasks.back().agents = std::stoi(value);
-    else if (key == "formula") tasks.back().formula = value;
+    if (key == "agents")
+      tasks.back().agents = std::stoi(value);
+    else if (key == "formula")
+      tasks.back().formula = value;
     else if (key == std::string("p").append(std::to_string(tasks.back().propositions.size() + 1)))
       tasks.back().propositions.push_back(value);
-    else throw std::runtime_error(path + ":" + std::to_string(no) + ": unexpected key " + key);
+    else
+      throw std::runtime_error(path + ":" + std::to_string(no) + ": unexpected key " + key);
   }
   return tasks;
 }

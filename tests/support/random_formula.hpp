@@ -20,9 +20,9 @@ ltlf::formula random_formula(Store& store, std::mt19937_64& rng, int max_depth,
     if (pick(rng) < 8) return store.constant(pick(rng) < 50);
     return store.atom(atoms[std::uniform_int_distribution<std::size_t>(0, atoms.size() - 1)(rng)]);
   }
-  static constexpr op ops[] = {op::not_,  op::next,    op::weak_next,  op::eventually,
-                               op::always, op::until,  op::release,    op::weak_until,
-                               op::and_,  op::or_,     op::implies,    op::equiv};
+  static constexpr op ops[] = {op::not_,   op::next,  op::weak_next, op::eventually,
+                               op::always, op::until, op::release,   op::weak_until,
+                               op::and_,   op::or_,   op::implies,   op::equiv};
   const op k = ops[std::uniform_int_distribution<std::size_t>(0, std::size(ops) - 1)(rng)];
   const ltlf::formula a = random_formula(store, rng, max_depth - 1, atoms);
   if (ltlf::arity(k) == 1) return store.make(k, a);

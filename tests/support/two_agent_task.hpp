@@ -1,6 +1,6 @@
 // tests/support/two_agent_task.hpp — a toy two-agent point-robot task shared by the tests and
-// the two-agent example program: agent 0 drives from the origin to region A, agent 1 to region B, each
-// along a straight line that arrives at a random step and then waits. The specification is
+// the two-agent example program: agent 0 drives from the origin to region A, agent 1 to region B,
+// each along a straight line that arrives at a random step and then waits. The specification is
 // "agent 0 reaches A before agent 1 enters B": !in_b U in_a. Each agent's demonstrations are
 // independent of the other's, so per-agent policies reproduce the timings independently and
 // satisfy the ordering only by chance; the regressor's guidance is what coordinates them.

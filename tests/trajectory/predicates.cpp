@@ -83,7 +83,8 @@ TEST_CASE("random points agree with a brute-force box distance", "[trajectory][p
     double best = 1e9;
     for (int k = 0; k <= 4000; ++k) {
       const double s = k / 4000.0;
-      for (auto [bx, by] : {std::pair{-1 + 2 * s, 0.0}, {-1 + 2 * s, 3.0}, {-1.0, 3 * s}, {1.0, 3 * s}})
+      for (auto [bx, by] :
+           {std::pair{-1 + 2 * s, 0.0}, {-1 + 2 * s, 3.0}, {-1.0, 3 * s}, {1.0, 3 * s}})
         best = std::min(best, std::hypot(x[0] - bx, x[1] - by));
     }
     const bool inside = x[0] > -1 && x[0] < 1 && x[1] > 0 && x[1] < 3;

@@ -16,9 +16,9 @@ concept number = std::integral<T> || std::floating_point<T>;
 
 // The widest bounds: every value of T, the infinities included.
 template <number T>
-inline constexpr T lowest_number =
-    std::numeric_limits<T>::has_infinity ? -std::numeric_limits<T>::infinity()
-                                         : std::numeric_limits<T>::lowest();
+inline constexpr T lowest_number = std::numeric_limits<T>::has_infinity
+                                       ? -std::numeric_limits<T>::infinity()
+                                       : std::numeric_limits<T>::lowest();
 template <number T>
 inline constexpr T highest_number = std::numeric_limits<T>::has_infinity
                                         ? std::numeric_limits<T>::infinity()
@@ -49,9 +49,12 @@ template <number T>
   std::string m = std::floating_point<T> ? "a number" : "a whole number";
   const bool below = min != lowest_number<T>;
   const bool above = max != highest_number<T>;
-  if (below && above) m += " from " + format_number(min) + " to " + format_number(max);
-  else if (below) m += " ≥ " + format_number(min);
-  else if (above) m += " ≤ " + format_number(max);
+  if (below && above)
+    m += " from " + format_number(min) + " to " + format_number(max);
+  else if (below)
+    m += " ≥ " + format_number(min);
+  else if (above)
+    m += " ≤ " + format_number(max);
   return m;
 }
 

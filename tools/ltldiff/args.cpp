@@ -59,7 +59,9 @@ std::string read_input(const std::string& path, std::string_view what) {
   return ss.str();
 }
 
-std::string input_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+std::string input_name(const std::string& path) {
+  return path == "-" ? "<stdin>" : path;
+}
 
 formula_input::formula_input(args& a, std::size_t data_count, std::string_view data_kind,
                              std::optional<std::string_view> compact_option)

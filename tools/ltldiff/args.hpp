@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "ltldiff/error.hpp"
-#include "number.hpp"
 #include "ltldiff/ltlf/trace.hpp"
+#include "number.hpp"
 
 namespace ltldiff::cli {
 
@@ -65,7 +65,9 @@ class formula_input {
   [[nodiscard]] bool from_file() const noexcept { return from_file_; }
   // The data positional ("-" for standard input); only when there is one.
   [[nodiscard]] const std::string& data_path() const { return data_.value(); }
-  [[nodiscard]] std::string data_text() const { return read_input(data_path(), data_kind_ + " file"); }
+  [[nodiscard]] std::string data_text() const {
+    return read_input(data_path(), data_kind_ + " file");
+  }
   [[nodiscard]] const std::optional<std::string>& compact() const noexcept { return compact_; }
 
  private:

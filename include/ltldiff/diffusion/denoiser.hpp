@@ -30,8 +30,9 @@ struct denoiser_config {
   nn::activation act = nn::activation::mish;
 
   [[nodiscard]] network_config network() const {
-    return {trajectory_size, embedding_size + observation_size, time_size, trajectory_size, hidden,
-            act};
+    return {trajectory_size, embedding_size + observation_size,
+            time_size,       trajectory_size,
+            hidden,          act};
   }
 };
 
@@ -40,10 +41,10 @@ class denoiser : public detail::network_model<denoiser_config, Scalar> {
   using base = detail::network_model<denoiser_config, Scalar>;
 
  public:
-  using typename base::matrix;
   using base::base;
   using base::config;
   using base::network;
+  using typename base::matrix;
 
   [[nodiscard]] bool conditioned() const noexcept { return config().embedding_size > 0; }
 
@@ -53,14 +54,15 @@ class denoiser : public detail::network_model<denoiser_config, Scalar> {
     const auto ne = static_cast<Eigen::Index>(config().embedding_size);
     const auto no = static_cast<Eigen::Index>(config().observation_size);
     if (z.rows() != ne || obs.rows() != no)
-      throw dimension_error::create("denoiser", z.rows() != ne ? "embedding rows" : "observation rows",
-                                    z.rows() != ne ? ne : no, z.rows() != ne ? z.rows() : obs.rows());
+      throw dimension_error::create(
+          "denoiser", z.rows() != ne ? "embedding rows" : "observation rows",
+          z.rows() != ne ? ne : no, z.rows() != ne ? z.rows() : obs.rows());
     const Eigen::Index cols = std::max<Eigen::Index>({z.cols(), obs.cols(), 1});
     // Each part present has one column for all samples or one per sample.
     auto check_cols = [&](const Eigen::Ref<const matrix>& part, const char* what) {
       if (part.rows() > 0 && part.cols() != 1 && part.cols() != cols)
-        throw dimension_error::create("denoiser", std::string(what) + " columns (1 or one per sample)",
-                                      cols, part.cols());
+        throw dimension_error::create(
+            "denoiser", std::string(what) + " columns (1 or one per sample)", cols, part.cols());
     };
     check_cols(z, "embedding");
     check_cols(obs, "observation");
@@ -91,17 +93,19 @@ struct denoiser_dataset {
 // Minimises E‖ε − π_θ(sqrt(ᾱ_t) τ₀ + sqrt(1 − ᾱ_t) ε, c, t)‖² (mean over entries) with t
 // uniform. Same engine state, same weights, bit for bit.
 template <class Scalar, class Engine>
-train_report train(denoiser<Scalar>& d, const noise_schedule& s, const denoiser_dataset<Scalar>& data,
-                   const train_options& o, Engine& engine) {
+train_report train(denoiser<Scalar>& d, const noise_schedule& s,
+                   const denoiser_dataset<Scalar>& data, const train_options& o, Engine& engine) {
   using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   const Eigen::Index M = data.trajectories.cols();
   const auto n = static_cast<Eigen::Index>(d.config().trajectory_size);
-  const auto nc = static_cast<Eigen::Index>(d.config().embedding_size + d.config().observation_size);
+  const auto nc =
+      static_cast<Eigen::Index>(d.config().embedding_size + d.config().observation_size);
   if (M == 0) throw error("denoiser training: the dataset is empty");
   if (data.trajectories.rows() != n)
     throw dimension_error::create("denoiser training", "trajectory rows", n,
                                   data.trajectories.rows());
-  if (data.conditions.rows() != nc || (data.conditions.cols() != M && data.conditions.cols() != 1 && nc > 0))
+  if (data.conditions.rows() != nc ||
+      (data.conditions.cols() != M && data.conditions.cols() != 1 && nc > 0))
     throw dimension_error::create("denoiser training",
                                   "conditions (one column, or one per trajectory)",
                                   {nc, data.conditions.cols() == 1 ? 1 : M},

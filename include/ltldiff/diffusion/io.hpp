@@ -38,8 +38,8 @@ inline void put_sizes(nn::safetensors& st, const std::string& prefix, const char
                                "'" + prefix + "' holds a " + k + ", not a " + kind);
   nn::mlp_config m = nn::read_mlp_config(st, prefix);
   if (m.widths.size() < 2 || m.film_dim != 0)
-    throw format_error::create(st.source(), "",
-                               std::string("the ") + kind + " '" + prefix + "' has an unsupported MLP");
+    throw format_error::create(
+        st.source(), "", std::string("the ") + kind + " '" + prefix + "' has an unsupported MLP");
   return m;
 }
 
@@ -87,7 +87,8 @@ void put(nn::safetensors& st, const regressor<Scalar>& r, const std::string& pre
 }
 
 template <class Scalar = float>
-[[nodiscard]] denoiser<Scalar> get_denoiser(const nn::safetensors& st, const std::string& prefix = "") {
+[[nodiscard]] denoiser<Scalar> get_denoiser(const nn::safetensors& st,
+                                            const std::string& prefix = "") {
   const nn::mlp_config m = detail::read_network(st, prefix, "denoiser");
   denoiser_config c;
   c.trajectory_size = detail::size_of(st, prefix + "trajectory_size");
@@ -100,7 +101,8 @@ template <class Scalar = float>
 }
 
 template <class Scalar = float>
-[[nodiscard]] regressor<Scalar> get_regressor(const nn::safetensors& st, const std::string& prefix = "") {
+[[nodiscard]] regressor<Scalar> get_regressor(const nn::safetensors& st,
+                                              const std::string& prefix = "") {
   const nn::mlp_config m = detail::read_network(st, prefix, "regressor");
   regressor_config c;
   c.joint_size = detail::size_of(st, prefix + "joint_size");

@@ -27,18 +27,22 @@
 namespace ltldiff::diffusion {
 
 enum class method : std::uint8_t {
-  base,                // unconditioned π, no guidance
-  ltldog_r,            // unconditioned π + g_φ
-  ltldiff,             // LTLf-conditioned π + g_φ
-  ltldiff_unguided,    // LTLf-conditioned π, no guidance (ablation)
+  base,              // unconditioned π, no guidance
+  ltldog_r,          // unconditioned π + g_φ
+  ltldiff,           // LTLf-conditioned π + g_φ
+  ltldiff_unguided,  // LTLf-conditioned π, no guidance (ablation)
 };
 
 [[nodiscard]] constexpr std::string_view to_string(method m) noexcept {
   switch (m) {
-    case method::base: return "Base";
-    case method::ltldog_r: return "LTLDoG-R";
-    case method::ltldiff: return "LTLDiff";
-    case method::ltldiff_unguided: return "LTLDiff w/o guidance";
+    case method::base:
+      return "Base";
+    case method::ltldog_r:
+      return "LTLDoG-R";
+    case method::ltldiff:
+      return "LTLDiff";
+    case method::ltldiff_unguided:
+      return "LTLDiff w/o guidance";
   }
   return "?";
 }
@@ -60,8 +64,9 @@ class ltlmag_sampler {
   using scalar = typename traits::scalar;
   using matrix = Eigen::Matrix<scalar, Eigen::Dynamic, Eigen::Dynamic>;
   using state = ltlmag_state<scalar>;
-  using policies = std::conditional_t<N == trajectory::dynamic, std::vector<const denoiser<scalar>*>,
-                                      std::array<const denoiser<scalar>*, N == trajectory::dynamic ? 1 : N>>;
+  using policies =
+      std::conditional_t<N == trajectory::dynamic, std::vector<const denoiser<scalar>*>,
+                         std::array<const denoiser<scalar>*, N == trajectory::dynamic ? 1 : N>>;
   static constexpr auto size = static_cast<Eigen::Index>(traits::size);
 
   ltlmag_sampler(const policies& pi, const regressor<scalar>* g, reverse_plan plan,
@@ -143,8 +148,9 @@ class ltlmag_sampler {
       throw dimension_error::create("ltlmag: cannot unpack", "agents (the sampler's count)", N,
                                     agents);
     if (joint.rows() != static_cast<Eigen::Index>(agents) * size)
-      throw dimension_error::create("ltlmag: cannot unpack", "joint rows (agents × trajectory size)",
-                                    agents * traits::size, joint.rows());
+      throw dimension_error::create("ltlmag: cannot unpack",
+                                    "joint rows (agents × trajectory size)", agents * traits::size,
+                                    joint.rows());
     std::vector<trajectory::joint_trajectory<Traj, N>> out(static_cast<std::size_t>(joint.cols()));
     for (Eigen::Index j = 0; j < joint.cols(); ++j) {
       auto& o = out[static_cast<std::size_t>(j)];
@@ -158,8 +164,10 @@ class ltlmag_sampler {
  private:
   template <class E>
   [[nodiscard]] static decltype(auto) as_engines(E& e) noexcept {
-    if constexpr (requires { std::span(e); }) return std::span(e);
-    else return (e);
+    if constexpr (requires { std::span(e); })
+      return std::span(e);
+    else
+      return (e);
   }
 
   detail::ltlmag_core<scalar> core_;

@@ -14,7 +14,8 @@
 namespace ltldiff::diffusion {
 
 namespace detail {
-template <class Scalar> class ltlmag_core;
+template <class Scalar>
+class ltlmag_core;
 }  // namespace detail
 
 // Invariant: made by a sampler's prepare(); joint() is joint_size × batch and holds the samples
@@ -32,7 +33,9 @@ class ltlmag_state {
   [[nodiscard]] const matrix& joint() const noexcept { return x_; }
   // Writable between steps, e.g. to pin the known start of a replanned trajectory
   // (inpainting); its shape must not change.
-  [[nodiscard]] Eigen::Block<matrix> joint_block() noexcept { return x_.block(0, 0, x_.rows(), x_.cols()); }
+  [[nodiscard]] Eigen::Block<matrix> joint_block() noexcept {
+    return x_.block(0, 0, x_.rows(), x_.cols());
+  }
 
  private:
   friend class detail::ltlmag_core<Scalar>;

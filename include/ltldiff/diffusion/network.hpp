@@ -91,12 +91,14 @@ class conditioned_network {
     const auto nc = static_cast<Eigen::Index>(config_.condition_size);
     const auto nt = static_cast<Eigen::Index>(config_.time_size);
     if (c.rows() != nc || c.cols() == 0)
-      throw dimension_error::create("conditioned network",
-                                    "conditioning (at least one column)",
-                                    {nc, std::max<Eigen::Index>(c.cols(), 1)}, {c.rows(), c.cols()});
+      throw dimension_error::create("conditioned network", "conditioning (at least one column)",
+                                    {nc, std::max<Eigen::Index>(c.cols(), 1)},
+                                    {c.rows(), c.cols()});
     const auto w = net_.weight(0);
-    if (nc > 0) ws.condition.noalias() = w.middleCols(nx, nc) * c;
-    else ws.condition = matrix::Zero(w.rows(), 1);
+    if (nc > 0)
+      ws.condition.noalias() = w.middleCols(nx, nc) * c;
+    else
+      ws.condition = matrix::Zero(w.rows(), 1);
     matrix e(nt, static_cast<Eigen::Index>(steps.size()));
     for (std::size_t k = 0; k < steps.size(); ++k)
       nn::write_sinusoidal_embedding(double(steps[k]), e.col(static_cast<Eigen::Index>(k)));
@@ -146,10 +148,9 @@ class conditioned_network {
     check_input(x.rows());
     if (c.rows() != static_cast<Eigen::Index>(config_.condition_size) ||
         (config_.condition_size > 0 && c.cols() != 1 && c.cols() != B))
-      throw dimension_error::create("conditioned network",
-                                    "conditioning (one column, or one per sample)",
-                                    {config_.condition_size, c.cols() == 1 ? 1 : B},
-                                    {c.rows(), c.cols()});
+      throw dimension_error::create(
+          "conditioned network", "conditioning (one column, or one per sample)",
+          {config_.condition_size, c.cols() == 1 ? 1 : B}, {c.rows(), c.cols()});
     if (steps != static_cast<std::size_t>(B))
       throw dimension_error::create("conditioned network", "steps (one per sample)", B, steps);
   }

@@ -24,7 +24,7 @@
 namespace ltldiff::diffusion {
 
 struct regressor_config {
-  std::size_t joint_size = 0;       // N agents × trajectory size
+  std::size_t joint_size = 0;        // N agents × trajectory size
   std::size_t embedding_size = 128;  // z_φ
   std::size_t time_size = 64;
   std::vector<std::size_t> hidden{256, 256};
@@ -33,8 +33,9 @@ struct regressor_config {
   bool predict_satisfaction = true;
 
   [[nodiscard]] network_config network() const {
-    return {joint_size, embedding_size, time_size, joint_size + (predict_satisfaction ? 1u : 0u),
-            hidden, act};
+    return {joint_size, embedding_size,
+            time_size,  joint_size + (predict_satisfaction ? 1u : 0u),
+            hidden,     act};
   }
 };
 
@@ -43,13 +44,14 @@ class regressor : public detail::network_model<regressor_config, Scalar> {
   using base = detail::network_model<regressor_config, Scalar>;
 
  public:
-  using typename base::matrix;
   using base::base;
   using base::config;
   using base::network;
+  using typename base::matrix;
 
   // Rows 0 … joint_size − 1: the predicted gradient; the last row (if any): the logit.
-  [[nodiscard]] matrix predict(const Eigen::Ref<const matrix>& joint, const Eigen::Ref<const matrix>& z,
+  [[nodiscard]] matrix predict(const Eigen::Ref<const matrix>& joint,
+                               const Eigen::Ref<const matrix>& z,
                                std::span<const std::size_t> t) const {
     return network().forward(joint, z, t);
   }
@@ -72,11 +74,11 @@ Scalar regressor_loss(const Eigen::Ref<const Eigen::Matrix<Scalar, -1, -1>>& out
   if (B == 0) throw error("regressor loss: empty batch");
   const bool logit = out.rows() == n + 1;
   if (out.cols() != B || (out.rows() != n && !logit) ||
-      (logit && satisfied.size() != static_cast<std::size_t>(B)))
-  {
+      (logit && satisfied.size() != static_cast<std::size_t>(B))) {
     if (out.cols() != B || (out.rows() != n && !logit))
-      throw dimension_error::create("regressor loss", "output (the target's shape, or one row more)",
-                                    {n, B}, {out.rows(), out.cols()});
+      throw dimension_error::create("regressor loss",
+                                    "output (the target's shape, or one row more)", {n, B},
+                                    {out.rows(), out.cols()});
     throw dimension_error::create("regressor loss", "satisfaction labels (one per sample)", B,
                                   satisfied.size());
   }
@@ -115,7 +117,10 @@ class regressor_data {
   // joints: joint_size × M clean trajectories; embedding: z_φ (one column).
   regressor_data(matrix joints, matrix embedding, satisfaction<Scalar>& target,
                  const noise_schedule& schedule)
-      : joints_(std::move(joints)), z_(std::move(embedding)), target_(&target), schedule_(&schedule) {
+      : joints_(std::move(joints)),
+        z_(std::move(embedding)),
+        target_(&target),
+        schedule_(&schedule) {
     if (joints_.cols() == 0) throw error("regressor data: no trajectories");
     if (static_cast<std::size_t>(joints_.rows()) != target.layout().size())
       throw dimension_error::create("regressor data", "trajectory rows (the layout's size)",
@@ -152,7 +157,8 @@ class regressor_data {
     b.satisfied.resize(static_cast<std::size_t>(size));
     for (Eigen::Index j = 0; j < size; ++j) {
       std::span<const Scalar> x(b.noisy.col(j).data(), static_cast<std::size_t>(n));
-      (void)target_->target(x, std::span<Scalar>(b.target.col(j).data(), static_cast<std::size_t>(n)));
+      (void)target_->target(x,
+                            std::span<Scalar>(b.target.col(j).data(), static_cast<std::size_t>(n)));
       b.satisfied[static_cast<std::size_t>(j)] = target_->satisfied(x) ? Scalar(1) : Scalar(0);
     }
   }

@@ -15,10 +15,10 @@
 namespace ltldiff::diffusion {
 
 struct reverse_step {
-  std::size_t t;   // the model is evaluated at this step
-  double c_x;      // coefficient of the current sample
-  double c_eps;    // coefficient of the predicted noise
-  double sigma;    // standard deviation of the fresh noise (0: deterministic)
+  std::size_t t;     // the model is evaluated at this step
+  double c_x;        // coefficient of the current sample
+  double c_eps;      // coefficient of the predicted noise
+  double sigma;      // standard deviation of the fresh noise (0: deterministic)
   double alpha_bar;  // ᾱ_t, for samplers that clip the implied x̂₀
 };
 
@@ -83,7 +83,8 @@ enum class spacing : std::uint8_t {
     const std::size_t t = ts[k];
     const double ab = s.alpha_bar(t), prev = k == 0 ? 1.0 : s.alpha_bar(ts[k - 1]);
     const double sigma = eta * std::sqrt((1 - prev) / (1 - ab) * (1 - ab / prev));
-    // x_prev = sqrt(ᾱ_prev) x̂_0 + sqrt(1 − ᾱ_prev − σ²) ε̂ + σ z, x̂_0 = (x − sqrt(1 − ᾱ) ε̂) / sqrt(ᾱ)
+    // x_prev = sqrt(ᾱ_prev) x̂_0 + sqrt(1 − ᾱ_prev − σ²) ε̂ + σ z, x̂_0 = (x − sqrt(1 − ᾱ) ε̂) /
+    // sqrt(ᾱ)
     const double c_x = std::sqrt(prev / ab);
     const double c_eps = std::sqrt(std::max(0.0, 1 - prev - sigma * sigma)) -
                          std::sqrt(prev) * std::sqrt(1 - ab) / std::sqrt(ab);

@@ -12,9 +12,9 @@
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/formula.hpp"
 #include "ltldiff/ltlf/robustness.hpp"
+#include "ltldiff/nn/constants.hpp"
 #include "ltldiff/trajectory/predicates.hpp"
 #include "ltldiff/trajectory/traits.hpp"
-#include "ltldiff/nn/constants.hpp"
 
 namespace ltldiff::diffusion {
 
@@ -31,10 +31,13 @@ class satisfaction {
  public:
   template <class Atom>
   satisfaction(const ltlf::basic_formula_store<Atom>& store, ltlf::formula f,
-               std::vector<trajectory::predicate<Scalar>> predicates, trajectory::joint_layout layout,
-               satisfaction_options<Scalar> options = {})
-      : smooth_(store, f), exact_(store, f), predicates_(std::move(predicates)),
-        layout_(layout), options_(options) {
+               std::vector<trajectory::predicate<Scalar>> predicates,
+               trajectory::joint_layout layout, satisfaction_options<Scalar> options = {})
+      : smooth_(store, f),
+        exact_(store, f),
+        predicates_(std::move(predicates)),
+        layout_(layout),
+        options_(options) {
     for (const auto& p : predicates_) {
       if (std::find(names_.begin(), names_.end(), p.name) != names_.end())
         throw error("satisfaction: two predicates are named '" + p.name + "'");
@@ -51,7 +54,8 @@ class satisfaction {
     const std::size_t H = layout_.horizon, P = predicates_.size();
     table_.resize(H * P);
     for (std::size_t h = 0; h < H; ++h)
-      for (std::size_t p = 0; p < P; ++p) table_[h * P + p] = predicates_[p].value(joint, h, 0, nullptr);
+      for (std::size_t p = 0; p < P; ++p)
+        table_[h * P + p] = predicates_[p].value(joint, h, 0, nullptr);
     return table_;
   }
 
@@ -96,7 +100,8 @@ class satisfaction {
   }
 
  private:
-  template <class S> using robustness_options = ltlf::robustness_options<S>;
+  template <class S>
+  using robustness_options = ltlf::robustness_options<S>;
   [[nodiscard]] ltlf::signal_view<Scalar> view() const noexcept {
     return ltlf::signal_view<Scalar>::row_major(table_.data(), layout_.horizon, names_);
   }

@@ -45,8 +45,8 @@ class noise_schedule {
     double prod = 1;
     for (std::size_t t = 0; t < betas.size(); ++t) {
       if (!(betas[t] > 0 && betas[t] < 1))
-        throw error("noise schedule: beta_" + std::to_string(t) + " = " +
-                    std::to_string(betas[t]) + " is not in (0, 1)");
+        throw error("noise schedule: beta_" + std::to_string(t) + " = " + std::to_string(betas[t]) +
+                    " is not in (0, 1)");
       prod *= 1 - betas[t];
       // ᾱ must stay a positive number: the samplers divide by sqrt(ᾱ).
       if (!(prod > 1e-300))
@@ -92,8 +92,7 @@ void q_sample(const noise_schedule& s, const Eigen::Ref<const Eigen::Matrix<Scal
               const Eigen::Ref<const Eigen::Matrix<Scalar, -1, -1>>& eps,
               const std::vector<std::size_t>& t, Eigen::Matrix<Scalar, -1, -1>& xt) {
   if (eps.rows() != x0.rows() || eps.cols() != x0.cols() ||
-      t.size() != static_cast<std::size_t>(x0.cols()))
-  {
+      t.size() != static_cast<std::size_t>(x0.cols())) {
     if (eps.rows() != x0.rows() || eps.cols() != x0.cols())
       throw dimension_error::create("q_sample", "noise (x0's shape)", {x0.rows(), x0.cols()},
                                     {eps.rows(), eps.cols()});

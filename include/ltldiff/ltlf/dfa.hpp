@@ -56,7 +56,9 @@ class alphabet {
   // A letter satisfying g (g must not be false), with as few atoms true as its BDD path allows.
   [[nodiscard]] std::uint64_t example(guard g) const noexcept { return shared_->bdd.any_sat(g); }
   // Disjunction of cubes over the atom names, e.g. "a & !b | c"; "true", "false".
-  [[nodiscard]] std::string to_string(guard g) const { return shared_->bdd.to_string(g, shared_->atoms); }
+  [[nodiscard]] std::string to_string(guard g) const {
+    return shared_->bdd.to_string(g, shared_->atoms);
+  }
   // Guard-store nodes so far (grows with every automaton built over the alphabet).
   [[nodiscard]] std::size_t guard_nodes() const noexcept { return shared_->bdd.size(); }
 
@@ -189,9 +191,11 @@ class dfa {
                     std::to_string(edge_count()) + " edges over " + std::to_string(atoms().size()) +
                     " propositions\n";
     for (std::size_t i = 0; i < size(); ++i) {
-      s += std::to_string(i) + (i == 0 ? " (initial)" : "") + (accepting_[i] ? " (accepting)" : "") + ":";
+      s += std::to_string(i) + (i == 0 ? " (initial)" : "") +
+           (accepting_[i] ? " (accepting)" : "") + ":";
       for (std::size_t k = 0; k < edges_[i].size(); ++k)
-        s += (k ? "; " : " ") + guard_string(edges_[i][k].on) + " -> " + std::to_string(edges_[i][k].target);
+        s += (k ? "; " : " ") + guard_string(edges_[i][k].on) + " -> " +
+             std::to_string(edges_[i][k].target);
       s += '\n';
     }
     return s;
@@ -260,7 +264,8 @@ inline dfa minimise(alphabet sigma, const std::vector<bool>& accepting,
           break;
         }
   // inverse[m][t]: the states that go to t on minterm m.
-  std::vector<std::vector<std::vector<std::size_t>>> inverse(k, std::vector<std::vector<std::size_t>>(n));
+  std::vector<std::vector<std::vector<std::size_t>>> inverse(
+      k, std::vector<std::vector<std::size_t>>(n));
   for (std::size_t s = 0; s < n; ++s)
     for (std::size_t m = 0; m < k; ++m) inverse[m][delta[s * k + m]].push_back(s);
 
@@ -415,7 +420,9 @@ struct equivalence {
   if (a.alphabet() != b.alphabet())
     throw error("ltlf: compare() needs automata built over one alphabet and guard manager");
   detail::bdd_manager* const bdd = &detail::alphabet_access::bdd(a.alphabet());
-  std::map<std::pair<std::size_t, std::size_t>, std::pair<std::pair<std::size_t, std::size_t>, std::uint64_t>> parent;
+  std::map<std::pair<std::size_t, std::size_t>,
+           std::pair<std::pair<std::size_t, std::size_t>, std::uint64_t>>
+      parent;
   std::deque<std::pair<std::size_t, std::size_t>> queue{{0, 0}};
   parent[{0, 0}] = {{SIZE_MAX, SIZE_MAX}, 0};
   while (!queue.empty()) {
@@ -431,7 +438,8 @@ struct equivalence {
         if (a.accepting(there.first) != b.accepting(there.second)) {
           std::vector<std::uint64_t> word;
           for (auto p = there; p.first != SIZE_MAX; p = parent[p].first)
-            if (p != std::make_pair(std::size_t{0}, std::size_t{0})) word.push_back(parent[p].second);
+            if (p != std::make_pair(std::size_t{0}, std::size_t{0}))
+              word.push_back(parent[p].second);
           std::reverse(word.begin(), word.end());
           return {false, a.make_trace(word), a.accepting(there.first)};
         }
@@ -444,7 +452,8 @@ struct equivalence {
 // Decides f ≡ g on non-empty finite traces: their minimal DFAs over the union of their atoms,
 // compared.
 template <class Atom>
-[[nodiscard]] equivalence check_equivalence(basic_formula_store<Atom>& store, formula f, formula g) {
+[[nodiscard]] equivalence check_equivalence(basic_formula_store<Atom>& store, formula f,
+                                            formula g) {
   std::vector<std::string> atoms = program(store, f).atoms();
   const std::vector<std::string> more = program(store, g).atoms();
   atoms.insert(atoms.end(), more.begin(), more.end());

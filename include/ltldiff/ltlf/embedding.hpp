@@ -80,9 +80,9 @@ template <class Scalar = float, class Atom>
   const std::size_t needed = plan.size.at(plan.root.id()).dim;
   if (needed > dim)
     throw dimension_error::create("embedding: the formula needs " + std::to_string(needed) +
-                              " dimensions, more than the " + std::to_string(dim) +
-                              " available",
-                          needed, dim);
+                                      " dimensions, more than the " + std::to_string(dim) +
+                                      " available",
+                                  needed, dim);
   const auto column = detail::atom_columns(store, plan.root, propositions, "the task's");
   struct vectors {
     std::vector<Scalar> h;    // Eq. 4 / Eq. 5

@@ -162,8 +162,8 @@ class basic_formula_store : public detail::node_store {
     const int n = ltlf::arity(kind);
     if (n == 0) throw error("ltlf: make() builds operators; use atom() or constant()");
     if (!a || (n == 2) != static_cast<bool>(b))
-      throw error("ltlf: operator '" + std::string(symbol(kind)) + "' takes " +
-                  std::to_string(n) + " operand(s)");
+      throw error("ltlf: operator '" + std::string(symbol(kind)) + "' takes " + std::to_string(n) +
+                  " operand(s)");
     return make_node(kind, 0, a, b);
   }
 

@@ -8,8 +8,10 @@ namespace ltldiff::ltlf {
 
 enum class op : std::uint8_t;
 class formula;
-template <class Atom> struct atom_traits;
-template <class Atom = std::string> class basic_formula_store;
+template <class Atom>
+struct atom_traits;
+template <class Atom = std::string>
+class basic_formula_store;
 using formula_store = basic_formula_store<>;
 class trace;
 class trace_batch;

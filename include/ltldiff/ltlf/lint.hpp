@@ -45,8 +45,8 @@ struct lint_report {
         s += '\n';
       }
       if (weak_next_repairs)
-        s += "  reading X as WX makes it satisfiable, e.g. by " + ltlf::to_string(*weak_next_witness) +
-             " (strong X is false at the last step)\n";
+        s += "  reading X as WX makes it satisfiable, e.g. by " +
+             ltlf::to_string(*weak_next_witness) + " (strong X is false at the last step)\n";
     } else if (valid) {
       s += "valid: every finite trace satisfies it (it constrains nothing)\n";
     } else {
@@ -55,8 +55,12 @@ struct lint_report {
     }
     for (const auto& p : unused_propositions) s += "unused proposition: " + p + "\n";
     for (const auto& v : vacuous)
-      s += "vacuous: occurrence " + std::to_string(v.index) + " (" + v.occurrence + ") can be replaced by " +
-           (v.as_true && v.as_false ? "true or false" : v.as_true ? "true" : "false") + "\n";
+      s += "vacuous: occurrence " + std::to_string(v.index) + " (" + v.occurrence +
+           ") can be replaced by " +
+           (v.as_true && v.as_false ? "true or false"
+            : v.as_true             ? "true"
+                                    : "false") +
+           "\n";
     return s;
   }
 };
@@ -90,7 +94,7 @@ template <class Atom>
   for (const auto& d : declared)
     if (std::find(used.begin(), used.end(), d) == used.end()) r.unused_propositions.push_back(d);
   std::sort(atoms.begin(), atoms.end());
-  detail::check_automaton_depth(f);  // before the alphabet's own check, as to_dfa orders them
+  detail::check_automaton_depth(f);        // before the alphabet's own check, as to_dfa orders them
   const alphabet sigma(std::move(atoms));  // shared, so that compare() applies
   const dfa d = to_dfa(store, f, sigma);
   r.witness = d.shortest(true);
@@ -105,7 +109,8 @@ template <class Atom>
       without.erase(without.begin() + static_cast<long>(i));
       if (to_dfa(store, make_and(store, std::span<const formula>(without)), sigma).empty())
         kept = std::move(without);
-      else ++i;
+      else
+        ++i;
     }
     for (formula c : kept) r.conflict.push_back(to_string(store, c));
     // Every X read as WX, nested ones included; only the new nodes are built.
@@ -129,7 +134,8 @@ template <class Atom>
     parents.push_back(parent_of.back());
     parent_of.pop_back();
     occurrences.push_back(g);
-    for (int i = g.arity(); i-- > 0;) stack.push_back(g[i]), parent_of.push_back(occurrences.size() - 1);
+    for (int i = g.arity(); i-- > 0;)
+      stack.push_back(g[i]), parent_of.push_back(occurrences.size() - 1);
   }
   std::vector<std::size_t> end(occurrences.size());
   for (std::size_t k = occurrences.size(); k-- > 0;) {

@@ -21,10 +21,14 @@ enum class verdict {
 
 [[nodiscard]] constexpr std::string_view to_string(verdict v) noexcept {
   switch (v) {
-    case verdict::satisfied: return "satisfied";
-    case verdict::violated: return "violated";
-    case verdict::presumably_satisfied: return "presumably-satisfied";
-    default: return "presumably-violated";
+    case verdict::satisfied:
+      return "satisfied";
+    case verdict::violated:
+      return "violated";
+    case verdict::presumably_satisfied:
+      return "presumably-satisfied";
+    default:
+      return "presumably-violated";
   }
 }
 
@@ -81,8 +85,10 @@ class dfa_monitor {
 template <class Atom>
 class progression_monitor {
  public:
-  progression_monitor(basic_formula_store<Atom>& store, formula f, const std::vector<std::string>& atoms)
-      : prog_(store, detail::alphabet_vars(store, atoms)), start_(prog_.canonical(prog_.nnf(f))),
+  progression_monitor(basic_formula_store<Atom>& store, formula f,
+                      const std::vector<std::string>& atoms)
+      : prog_(store, detail::alphabet_vars(store, atoms)),
+        start_(prog_.canonical(prog_.nnf(f))),
         now_(start_) {}
 
   verdict step(std::uint64_t letter) {

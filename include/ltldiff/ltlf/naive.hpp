@@ -34,8 +34,11 @@ class naive_evaluator {
     std::vector<bool> v(T);
     const auto last = [T](std::size_t t) { return t + 1 == T; };
     switch (f.kind()) {
-      case op::true_: v.assign(T, true); break;
-      case op::false_: break;
+      case op::true_:
+        v.assign(T, true);
+        break;
+      case op::false_:
+        break;
       case op::atom: {
         const std::size_t column = column_.at(f.atom_index());
         for (std::size_t t = 0; t < T; ++t) v[t] = trace_.get(column, t);
@@ -124,8 +127,7 @@ template <class Atom>
 }
 
 template <class Atom>
-[[nodiscard]] bool naive_holds(const basic_formula_store<Atom>& store, formula f,
-                               const trace& tr) {
+[[nodiscard]] bool naive_holds(const basic_formula_store<Atom>& store, formula f, const trace& tr) {
   return naive_holds_at_each_step(store, f, tr)[0];
 }
 

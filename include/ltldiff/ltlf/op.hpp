@@ -65,12 +65,20 @@ inline constexpr std::array<op_info, op_count> op_table{{
   return op_table[static_cast<std::size_t>(o)];
 }
 
-[[nodiscard]] constexpr int arity(op o) noexcept { return info(o).arity; }
-[[nodiscard]] constexpr bool is_temporal(op o) noexcept { return info(o).temporal; }
+[[nodiscard]] constexpr int arity(op o) noexcept {
+  return info(o).arity;
+}
+[[nodiscard]] constexpr bool is_temporal(op o) noexcept {
+  return info(o).temporal;
+}
 // The canonical spelling the printer uses (the parser accepts more; see docs/ltlf.md).
-[[nodiscard]] constexpr std::string_view symbol(op o) noexcept { return info(o).symbol; }
+[[nodiscard]] constexpr std::string_view symbol(op o) noexcept {
+  return info(o).symbol;
+}
 // Binding strength, loosest first; atoms and constants bind tightest.
-[[nodiscard]] constexpr int precedence(op o) noexcept { return info(o).precedence; }
+[[nodiscard]] constexpr int precedence(op o) noexcept {
+  return info(o).precedence;
+}
 // `->` and the binary temporal operators group to the right; `&`, `|`, `<->` to the left.
 [[nodiscard]] constexpr bool is_right_associative(op o) noexcept {
   return info(o).right_associative;

@@ -51,8 +51,12 @@ template <class Atom>
   for (const detail::token& t : tokens) {
     if (want_operand) {
       switch (t.kind) {
-        case tok::unary: ops.push_back(&t); break;
-        case tok::lparen: ops.push_back(&t); break;
+        case tok::unary:
+          ops.push_back(&t);
+          break;
+        case tok::lparen:
+          ops.push_back(&t);
+          break;
         case tok::atom:
           operands.push_back(store.atom(atom_traits<Atom>::from_string(t.name)));
           close_operand();
@@ -63,7 +67,8 @@ template <class Atom>
           close_operand();
           want_operand = false;
           break;
-        default: fail(t, "expected a formula, found " + describe(t));
+        default:
+          fail(t, "expected a formula, found " + describe(t));
       }
       continue;
     }
@@ -98,7 +103,8 @@ template <class Atom>
           fail(t, "expected ')' to close the '(' at byte " + std::to_string(ops.back()->begin) +
                       ", found end of input");
         break;
-      default: fail(t, "expected an operator or ')', found " + describe(t));
+      default:
+        fail(t, "expected an operator or ')', found " + describe(t));
     }
   }
   return operands.back();

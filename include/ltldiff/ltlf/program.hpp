@@ -27,9 +27,9 @@ struct instruction {
 // named columns, used by program::bind, the DFA's letters, the naive evaluator and the
 // embedding. Throws proposition_error for the first name missing from `propositions`, saying
 // `whose` list it is missing from.
-[[nodiscard]] inline std::vector<std::size_t> bind_columns(std::span<const std::string> names,
-                                                           std::span<const std::string> propositions,
-                                                           std::string_view whose = "the trace's") {
+[[nodiscard]] inline std::vector<std::size_t> bind_columns(
+    std::span<const std::string> names, std::span<const std::string> propositions,
+    std::string_view whose = "the trace's") {
   std::vector<std::size_t> columns;
   columns.reserve(names.size());
   for (const std::string& a : names) {
@@ -54,8 +54,8 @@ class program {
     for (formula g : nodes) {
       instruction ins{g.kind()};
       if (g.is(op::atom)) {
-        auto [it, fresh] = atom_slot.try_emplace(g.atom_index(),
-                                                 static_cast<std::uint32_t>(atoms_.size()));
+        auto [it, fresh] =
+            atom_slot.try_emplace(g.atom_index(), static_cast<std::uint32_t>(atoms_.size()));
         if (fresh) atoms_.push_back(store.atom_name(g));
         ins.a = it->second;
       } else {
@@ -107,8 +107,8 @@ template <class Atom>
 // state unchanged when binding throws.
 class binding_cache {
  public:
-  [[nodiscard]] const std::vector<std::size_t>& columns(const program& p,
-                                                        const std::vector<std::string>& propositions) {
+  [[nodiscard]] const std::vector<std::size_t>& columns(
+      const program& p, const std::vector<std::string>& propositions) {
     if (!bound_ || propositions != propositions_) {
       columns_ = p.bind(propositions);
       propositions_ = propositions;

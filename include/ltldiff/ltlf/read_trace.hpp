@@ -16,7 +16,9 @@ namespace ltldiff::ltlf {
 
 namespace detail {
 
-[[nodiscard]] inline bool is_blank(char c) noexcept { return c == ' ' || c == '\t' || c == '\r'; }
+[[nodiscard]] inline bool is_blank(char c) noexcept {
+  return c == ' ' || c == '\t' || c == '\r';
+}
 
 // One CSV field: its text (quotes removed) and its 1-based column.
 struct csv_field {
@@ -99,7 +101,8 @@ std::size_t for_each_csv_record(std::string_view text, std::string_view source, 
 }
 
 // The header row: distinct, non-empty proposition names.
-[[nodiscard]] inline std::vector<std::string> csv_header(std::string_view source, std::size_t line_no,
+[[nodiscard]] inline std::vector<std::string> csv_header(std::string_view source,
+                                                         std::size_t line_no,
                                                          const std::vector<csv_field>& fields) {
   std::vector<std::string> names;
   for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -121,9 +124,9 @@ inline void check_row_width(std::string_view source, std::size_t line_no, std::s
                             const std::vector<csv_field>& fields, std::size_t width) {
   if (fields.size() == width) return;
   const std::size_t col = fields.size() > width ? fields[width].column : line.size() + 1;
-  throw trace_error::create(source, line_no, col,
-                            "expected " + std::to_string(width) + " values, found " +
-                                std::to_string(fields.size()));
+  throw trace_error::create(
+      source, line_no, col,
+      "expected " + std::to_string(width) + " values, found " + std::to_string(fields.size()));
 }
 
 }  // namespace detail
@@ -217,13 +220,14 @@ namespace detail {
         fail(i, "expected a proposition name, found " +
                     describe_byte(static_cast<unsigned char>(text[i])));
       }
-      const auto index = static_cast<std::size_t>(std::find(names.begin(), names.end(), name) -
-                                                  names.begin());
+      const auto index =
+          static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
       if (index == names.size()) names.push_back(std::move(name));
       steps.back().push_back(index);
       skip_space();
       expect_name = i < text.size() && text[i] == ',';
-      if (expect_name) ++i;
+      if (expect_name)
+        ++i;
       else if (i < text.size() && text[i] != ';' && text[i] != '}')
         fail(i, "expected ',' or ';', found " + describe_byte(static_cast<unsigned char>(text[i])));
     }

@@ -12,7 +12,7 @@
 namespace ltldiff::ltlf {
 
 // The operators of the paper's embedding, in its one-hot order [F, G, X, U, &, |, ->, !].
-inline constexpr op paper_operators[8] = {op::eventually, op::always, op::next, op::until,
+inline constexpr op paper_operators[8] = {op::eventually, op::always, op::next,    op::until,
                                           op::and_,       op::or_,    op::implies, op::not_};
 
 // Index of `o` in paper_operators, or -1.
@@ -43,33 +43,61 @@ template <class Atom>
     const bool at = a == tt, af = a == ff, bt = b == tt, bf = b == ff;
     formula r;
     switch (g.kind()) {
-      case op::true_: case op::false_: case op::atom: r = g; break;
-      case op::not_: r = at ? ff : af ? tt : store.make(op::not_, a); break;
-      case op::and_: r = af || bf ? ff : at ? b : bt ? a : store.make(op::and_, a, b); break;
-      case op::or_: r = at || bt ? tt : af ? b : bf ? a : store.make(op::or_, a, b); break;
+      case op::true_:
+      case op::false_:
+      case op::atom:
+        r = g;
+        break;
+      case op::not_:
+        r = at ? ff : af ? tt : store.make(op::not_, a);
+        break;
+      case op::and_:
+        r = af || bf ? ff : at ? b : bt ? a : store.make(op::and_, a, b);
+        break;
+      case op::or_:
+        r = at || bt ? tt : af ? b : bf ? a : store.make(op::or_, a, b);
+        break;
       case op::implies:
         r = af || bt ? tt : at ? b : bf ? neg(a) : store.make(op::implies, a, b);
         break;
       case op::equiv:
-        r = at ? b : af ? neg(b) : bt ? a : bf ? neg(a)
-            : store.make(op::and_, store.make(op::implies, a, b), store.make(op::implies, b, a));
+        r = at   ? b
+            : af ? neg(b)
+            : bt ? a
+            : bf ? neg(a)
+                 : store.make(op::and_, store.make(op::implies, a, b),
+                              store.make(op::implies, b, a));
         break;
-      case op::next: r = af ? ff : store.make(op::next, a); break;  // X true: "not the last step"
+      case op::next:
+        r = af ? ff : store.make(op::next, a);
+        break;  // X true: "not the last step"
       case op::weak_next:
         r = at ? tt : store.make(op::not_, store.make(op::next, neg(a)));  // WX a = !X !a
         break;
-      case op::eventually: r = at || af ? a : store.make(op::eventually, a); break;
-      case op::always: r = at || af ? a : store.make(op::always, a); break;
+      case op::eventually:
+        r = at || af ? a : store.make(op::eventually, a);
+        break;
+      case op::always:
+        r = at || af ? a : store.make(op::always, a);
+        break;
       case op::until:  // a U true = true, a U false = false, true U b = F b, false U b = b
-        r = bt || bf ? b : at ? store.make(op::eventually, b) : af ? b : store.make(op::until, a, b);
+        r = bt || bf ? b
+            : at     ? store.make(op::eventually, b)
+            : af     ? b
+                     : store.make(op::until, a, b);
         break;
       case op::release:  // a R true = true, a R false = false, true R b = b, false R b = G b
-        r = bt || bf ? b : at ? b : af ? store.make(op::always, b)
-            : neg(store.make(op::until, neg(a), neg(b)));
+        r = bt || bf ? b
+            : at     ? b
+            : af     ? store.make(op::always, b)
+                     : neg(store.make(op::until, neg(a), neg(b)));
         break;
       case op::weak_until:  // a W true = true, a W false = G a, true W b = true, false W b = b
-        r = bt ? tt : bf ? (at || af ? a : store.make(op::always, a)) : at ? tt : af ? b
-            : store.make(op::or_, store.make(op::until, a, b), store.make(op::always, a));
+        r = bt   ? tt
+            : bf ? (at || af ? a : store.make(op::always, a))
+            : at ? tt
+            : af ? b
+                 : store.make(op::or_, store.make(op::until, a, b), store.make(op::always, a));
         break;
     }
     return r;
@@ -79,8 +107,9 @@ template <class Atom>
   for (formula g : subformulas(out)) has_constant |= g.is(op::true_) || g.is(op::false_);
   if (!has_constant) return out;
   if (!fallback_atom || !fallback_atom.is(op::atom))
-    throw error("ltlf: the formula keeps a constant after simplification and no proposition "
-                "was given to spell it with");
+    throw error(
+        "ltlf: the formula keeps a constant after simplification and no proposition "
+        "was given to spell it with");
   const formula p = fallback_atom;
   const formula spelled_tt = store.make(op::or_, p, store.make(op::not_, p));
   const formula spelled_ff = store.make(op::and_, p, store.make(op::not_, p));

@@ -130,11 +130,15 @@ class robustness_evaluator {
       Scalar* gb = adjoint_.data() + ins.b * T;
       const Scalar end = end_value(ins.kind, o.bottom);
       switch (ins.kind) {
-        case op::true_: case op::false_: break;
+        case op::true_:
+        case op::false_:
+          break;
         case op::atom:
           for (std::size_t t = 0; t < T; ++t) grad[s.offset(t, columns[ins.a])] += g[t];
           break;
-        case op::not_: for (std::size_t t = 0; t < T; ++t) ga[t] -= g[t]; break;
+        case op::not_:
+          for (std::size_t t = 0; t < T; ++t) ga[t] -= g[t];
+          break;
         case op::and_:
           for (std::size_t t = 0; t < T; ++t) {
             const Scalar w = f.dmin(a[t], b[t]);
@@ -162,11 +166,13 @@ class robustness_evaluator {
             gb[t] += g[t] * (wl * (1 - u) - wr * z);
           }
           break;
-        case op::next: case op::weak_next:
+        case op::next:
+        case op::weak_next:
           for (std::size_t t = 0; t + 1 < T; ++t) ga[t + 1] += g[t];
           break;
         // Recursions v(t) = h(a(t), b(t), v(t+1)): adjoints flow from t to t + 1.
-        case op::eventually: case op::always:
+        case op::eventually:
+        case op::always:
           for (std::size_t t = 0; t < T; ++t) {
             const Scalar next = t + 1 < T ? v[t + 1] : end;
             const Scalar w = ins.kind == op::eventually ? f.dmax(a[t], next) : f.dmin(a[t], next);
@@ -175,7 +181,9 @@ class robustness_evaluator {
           }
           break;
         // U, W: max(b, min(a, v')); R: min(b, max(a, v')) — the same recursion, dual ops.
-        case op::until: case op::weak_until: case op::release: {
+        case op::until:
+        case op::weak_until:
+        case op::release: {
           const bool r = ins.kind == op::release;
           for (std::size_t t = 0; t < T; ++t) {
             const Scalar next = t + 1 < T ? v[t + 1] : end;
@@ -200,10 +208,23 @@ class robustness_evaluator {
   // (Only the temporal operators read it; no default, so a new operator must choose.)
   static Scalar end_value(op k, Scalar bottom) noexcept {
     switch (k) {
-      case op::weak_next: case op::weak_until: case op::release: case op::always: return -bottom;
-      case op::next: case op::until: case op::eventually: return bottom;
-      case op::true_: case op::false_: case op::atom: case op::not_: case op::and_: case op::or_:
-      case op::implies: case op::equiv:
+      case op::weak_next:
+      case op::weak_until:
+      case op::release:
+      case op::always:
+        return -bottom;
+      case op::next:
+      case op::until:
+      case op::eventually:
+        return bottom;
+      case op::true_:
+      case op::false_:
+      case op::atom:
+      case op::not_:
+      case op::and_:
+      case op::or_:
+      case op::implies:
+      case op::equiv:
         return bottom;
     }
     return bottom;
@@ -212,7 +233,8 @@ class robustness_evaluator {
   // Fills values_; returns the column of each atom of the program in s.
   const std::vector<std::size_t>& forward(const signal_view<Scalar>& s,
                                           const robustness_options<Scalar>& o) {
-    if (s.steps == 0) throw error("robustness: an empty signal has no value (need at least 1 step)");
+    if (s.steps == 0)
+      throw error("robustness: an empty signal has no value (need at least 1 step)");
     if (!(o.temperature >= 0)) throw error("robustness: the temperature must be ≥ 0");
     if (!s.names) throw error("robustness: the signal has no proposition names");
     const std::vector<std::size_t>& columns = binding_.columns(program_, *s.names);
@@ -227,20 +249,32 @@ class robustness_evaluator {
       const Scalar* b = values_.data() + ins.b * T;
       const Scalar end = end_value(ins.kind, o.bottom);
       switch (ins.kind) {
-        case op::true_: std::fill_n(v, T, -o.bottom); break;
-        case op::false_: std::fill_n(v, T, o.bottom); break;
+        case op::true_:
+          std::fill_n(v, T, -o.bottom);
+          break;
+        case op::false_:
+          std::fill_n(v, T, o.bottom);
+          break;
         case op::atom:
           for (std::size_t t = 0; t < T; ++t) v[t] = s(t, columns[ins.a]);
           break;
-        case op::not_: for (std::size_t t = 0; t < T; ++t) v[t] = -a[t]; break;
-        case op::and_: for (std::size_t t = 0; t < T; ++t) v[t] = f.min(a[t], b[t]); break;
-        case op::or_: for (std::size_t t = 0; t < T; ++t) v[t] = f.max(a[t], b[t]); break;
-        case op::implies: for (std::size_t t = 0; t < T; ++t) v[t] = f.max(-a[t], b[t]); break;
-        case op::equiv:
-          for (std::size_t t = 0; t < T; ++t)
-            v[t] = f.min(f.max(-a[t], b[t]), f.max(-b[t], a[t]));
+        case op::not_:
+          for (std::size_t t = 0; t < T; ++t) v[t] = -a[t];
           break;
-        case op::next: case op::weak_next:
+        case op::and_:
+          for (std::size_t t = 0; t < T; ++t) v[t] = f.min(a[t], b[t]);
+          break;
+        case op::or_:
+          for (std::size_t t = 0; t < T; ++t) v[t] = f.max(a[t], b[t]);
+          break;
+        case op::implies:
+          for (std::size_t t = 0; t < T; ++t) v[t] = f.max(-a[t], b[t]);
+          break;
+        case op::equiv:
+          for (std::size_t t = 0; t < T; ++t) v[t] = f.min(f.max(-a[t], b[t]), f.max(-b[t], a[t]));
+          break;
+        case op::next:
+        case op::weak_next:
           for (std::size_t t = 0; t + 1 < T; ++t) v[t] = a[t + 1];
           v[T - 1] = end;
           break;
@@ -252,7 +286,8 @@ class robustness_evaluator {
           v[T - 1] = f.min(a[T - 1], end);
           for (std::size_t t = T - 1; t-- > 0;) v[t] = f.min(a[t], v[t + 1]);
           break;
-        case op::until: case op::weak_until:
+        case op::until:
+        case op::weak_until:
           v[T - 1] = f.max(b[T - 1], f.min(a[T - 1], end));
           for (std::size_t t = T - 1; t-- > 0;) v[t] = f.max(b[t], f.min(a[t], v[t + 1]));
           break;

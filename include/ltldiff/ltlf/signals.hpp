@@ -51,8 +51,9 @@ struct signal_table {
           if (!s.empty() && *b == '+') ++b;
           const auto [p, ec] = std::from_chars(b, e, v);
           if (s.empty() || ec != std::errc() || p != e || std::isnan(v))
-            throw trace_error::create(source, line_no, fields[j].column,
-                                      "expected a number for '" + out.propositions[j] + "', found '" + s + "'");
+            throw trace_error::create(
+                source, line_no, fields[j].column,
+                "expected a number for '" + out.propositions[j] + "', found '" + s + "'");
           out.values.push_back(v);
         }
       });

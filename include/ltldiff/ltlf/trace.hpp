@@ -22,9 +22,9 @@ namespace ltldiff::ltlf {
 namespace detail {
 
 // The error for a formula atom that the data it meets (a trace, a task) does not provide.
-[[nodiscard]] inline proposition_error missing_proposition(
-    const std::string& name, std::span<const std::string> props,
-    std::string_view whose = "the trace's") {
+[[nodiscard]] inline proposition_error missing_proposition(const std::string& name,
+                                                           std::span<const std::string> props,
+                                                           std::string_view whose = "the trace's") {
   std::string m = "formula proposition '" + name + "' is not among ";
   m.append(whose).append(" propositions ").append(ltldiff::detail::join_names(props));
   return proposition_error::create(m, name);

@@ -23,7 +23,7 @@ namespace ltldiff::ltlf {
 // decide what to build without first building g over its new operands (no intermediate nodes).
 // Iterative (subformulas() orders the DAG), so formulas of any depth are fine.
 template <class Fn>
-  requires std::is_invocable_r_v<formula, Fn&, formula, formula, formula>
+requires std::is_invocable_r_v<formula, Fn&, formula, formula, formula>
 [[nodiscard]] formula transform_operands(formula f, Fn&& fn) {
   const std::vector<formula> nodes = subformulas(f);
   std::unordered_map<std::uint32_t, formula> done;  // node id → result
@@ -41,9 +41,12 @@ template <class Atom>
 [[nodiscard]] formula with_operands(basic_formula_store<Atom>& store, formula g, formula a,
                                     formula b = {}) {
   switch (g.arity()) {
-    case 0: return g;
-    case 1: return a == g[0] ? g : store.make(g.kind(), a);
-    default: return a == g[0] && b == g[1] ? g : store.make(g.kind(), a, b);
+    case 0:
+      return g;
+    case 1:
+      return a == g[0] ? g : store.make(g.kind(), a);
+    default:
+      return a == g[0] && b == g[1] ? g : store.make(g.kind(), a, b);
   }
 }
 
@@ -52,7 +55,7 @@ template <class Atom>
 // it (return g' to keep it). Each shared subformula is transformed once. With an fn that
 // returns its argument, the result is f itself (the same node). Any depth.
 template <class Atom, class Fn>
-  requires std::is_invocable_r_v<formula, Fn&, formula>
+requires std::is_invocable_r_v<formula, Fn&, formula>
 [[nodiscard]] formula transform(basic_formula_store<Atom>& store, formula f, Fn&& fn) {
   return transform_operands(
       f, [&](formula g, formula a, formula b) { return fn(with_operands(store, g, a, b)); });
@@ -62,7 +65,7 @@ template <class Atom, class Fn>
 // (an atom, usually; it may throw to refuse one); constants and operators are copied. Atoms
 // are mapped in ascending node id, i.e. in the order the source store created them.
 template <class From, class To, class AtomFn>
-  requires std::is_invocable_r_v<formula, AtomFn&, const From&>
+requires std::is_invocable_r_v<formula, AtomFn&, const From&>
 [[nodiscard]] formula copy(const basic_formula_store<From>& from, formula f,
                            basic_formula_store<To>& to, AtomFn&& atom_fn) {
   return transform_operands(f, [&](formula g, formula a, formula b) -> formula {
@@ -70,8 +73,10 @@ template <class From, class To, class AtomFn>
       case 0:
         if (g.is(op::atom)) return atom_fn(from.atom_of(g));
         return to.constant(g.is(op::true_));
-      case 1: return to.make(g.kind(), a);
-      default: return to.make(g.kind(), a, b);
+      case 1:
+        return to.make(g.kind(), a);
+      default:
+        return to.make(g.kind(), a, b);
     }
   });
 }
@@ -121,9 +126,13 @@ inline void flatten_into(op kind, formula f, std::vector<formula>& out) {
 }
 
 // The top-level conjuncts of f: a & (b & c) → a, b, c; f alone if it is not a conjunction.
-[[nodiscard]] inline std::vector<formula> conjuncts(formula f) { return flatten(op::and_, f); }
+[[nodiscard]] inline std::vector<formula> conjuncts(formula f) {
+  return flatten(op::and_, f);
+}
 // The top-level disjuncts of f, likewise.
-[[nodiscard]] inline std::vector<formula> disjuncts(formula f) { return flatten(op::or_, f); }
+[[nodiscard]] inline std::vector<formula> disjuncts(formula f) {
+  return flatten(op::or_, f);
+}
 
 // The `kind` chain of xs, left-nested ((x0 & x1) & x2 ...), with no simplification: true for an
 // empty & (false for an empty |), x0 alone for one operand. The inverse of flatten() for
@@ -132,7 +141,8 @@ template <class Atom>
 [[nodiscard]] formula junction(basic_formula_store<Atom>& store, op kind,
                                std::span<const formula> xs) {
   if (kind != op::and_ && kind != op::or_)
-    throw error("ltlf: junction() builds '&' or '|' chains, not '" + std::string(symbol(kind)) + "'");
+    throw error("ltlf: junction() builds '&' or '|' chains, not '" + std::string(symbol(kind)) +
+                "'");
   if (xs.empty()) return store.constant(kind == op::and_);
   formula r = xs[0];
   for (std::size_t i = 1; i < xs.size(); ++i) r = store.make(kind, r, xs[i]);

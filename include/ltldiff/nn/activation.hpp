@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <type_traits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -22,11 +22,16 @@ enum class activation : std::uint8_t { identity, relu, silu, mish, tanh };
 
 [[nodiscard]] constexpr std::string_view to_string(activation a) noexcept {
   switch (a) {
-    case activation::identity: return "identity";
-    case activation::relu: return "relu";
-    case activation::silu: return "silu";
-    case activation::mish: return "mish";
-    case activation::tanh: return "tanh";
+    case activation::identity:
+      return "identity";
+    case activation::relu:
+      return "relu";
+    case activation::silu:
+      return "silu";
+    case activation::mish:
+      return "mish";
+    case activation::tanh:
+      return "tanh";
   }
   return "?";
 }
@@ -46,9 +51,14 @@ void apply_activation(activation f, Eigen::DenseBase<Derived>& a) {
   auto&& x = a.derived().array();
   constexpr S clamp = constants<S>::exp_clamp;
   switch (f) {
-    case activation::identity: return;
-    case activation::relu: x = x.max(S(0)); return;
-    case activation::silu: x = x / (S(1) + (-x).min(constants<S>::exp_max).exp()); return;
+    case activation::identity:
+      return;
+    case activation::relu:
+      x = x.max(S(0));
+      return;
+    case activation::silu:
+      x = x / (S(1) + (-x).min(constants<S>::exp_max).exp());
+      return;
     case activation::mish: {
       // tanh(softplus(x)) = n / (n + 2) with n = e^x (e^x + 2): one exp, no log or tanh.
       // For x > clamp the ratio is 1 to working precision and mish(x) = x.
@@ -74,7 +84,9 @@ void apply_activation(activation f, Eigen::DenseBase<Derived>& a) {
       }
       return;
     }
-    case activation::tanh: x = x.tanh(); return;
+    case activation::tanh:
+      x = x.tanh();
+      return;
   }
 }
 
@@ -92,8 +104,11 @@ void activation_backward(activation f, const Eigen::DenseBase<DerivedA>& pre,
   auto&& g = d.derived().array();
   constexpr S clamp = constants<S>::exp_clamp;
   switch (f) {
-    case activation::identity: return;
-    case activation::relu: g = (x > S(0)).select(g, S(0)); return;
+    case activation::identity:
+      return;
+    case activation::relu:
+      g = (x > S(0)).select(g, S(0));
+      return;
     case activation::silu: {
       auto s = S(1) / (S(1) + (-x).min(constants<S>::exp_max).exp());
       g = g * s * (S(1) + x * (S(1) - s));

@@ -16,12 +16,13 @@ namespace ltldiff::nn {
 
 // The metadata entry `key`; `what` names the kind of model expected ("MLP", "model"), for
 // "file: no metadata 'widths' (not an ltldiff MLP?)".
-[[nodiscard]] inline const std::string& metadata_field(const safetensors& st, const std::string& key,
+[[nodiscard]] inline const std::string& metadata_field(const safetensors& st,
+                                                       const std::string& key,
                                                        std::string_view what) {
   const auto it = st.metadata().find(key);
   if (it == st.metadata().end())
-    throw format_error::create(st.source(), "",
-                               "no metadata '" + key + "' (not an ltldiff " + std::string(what) + "?)");
+    throw format_error::create(
+        st.source(), "", "no metadata '" + key + "' (not an ltldiff " + std::string(what) + "?)");
   return it->second;
 }
 
@@ -32,8 +33,8 @@ namespace ltldiff::nn {
   std::size_t v = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || ec != std::errc() || end != text.data() + text.size() || v >= (1u << 31))
-    throw format_error::create(st.source(), "",
-                               "metadata '" + key + "' has a bad entry '" + std::string(text) + "'");
+    throw format_error::create(
+        st.source(), "", "metadata '" + key + "' has a bad entry '" + std::string(text) + "'");
   return v;
 }
 

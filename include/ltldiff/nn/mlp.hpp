@@ -198,12 +198,14 @@ class mlp {
   }
 
  private:
-  const matrix& run_preactivated(mlp_workspace<Scalar>& ws, const Eigen::Ref<const matrix>* c) const {
+  const matrix& run_preactivated(mlp_workspace<Scalar>& ws,
+                                 const Eigen::Ref<const matrix>* c) const {
     const std::size_t L = blocks_.size();
     if (ws.out.size() != L || ws.out[0].rows() != static_cast<Eigen::Index>(blocks_[0].out) ||
         ws.out[0].cols() == 0)
-      throw error("mlp: the workspace holds no first-layer pre-activation of this network "
-                  "(call first_preactivation first)");
+      throw error(
+          "mlp: the workspace holds no first-layer pre-activation of this network "
+          "(call first_preactivation first)");
     const Eigen::Index B = ws.out[0].cols();
     if (c != nullptr) check_cond(c->rows(), c->cols(), B);
     for (std::size_t l = 0; l + 1 < L; ++l) {
@@ -212,9 +214,8 @@ class mlp {
         ws.film.noalias() = film_weight(l) * *c;
         ws.film.colwise() += film_bias(l);
         const auto n = static_cast<Eigen::Index>(blocks_[l].out);
-        ws.out[l].array() =
-            ws.out[l].array() * (Scalar(1) + ws.film.topRows(n).array()) +
-            ws.film.bottomRows(n).array();
+        ws.out[l].array() = ws.out[l].array() * (Scalar(1) + ws.film.topRows(n).array()) +
+                            ws.film.bottomRows(n).array();
       }
       ws.out[l + 1].resize(static_cast<Eigen::Index>(blocks_[l + 1].out), B);
       ws.out[l + 1].noalias() = weight(l + 1) * ws.out[l];
@@ -248,8 +249,7 @@ class mlp {
     const std::size_t L = blocks_.size();
     if (tape.pre.size() != L || tape.input.rows() != static_cast<Eigen::Index>(input_size()))
       throw error("mlp backward: the tape was not recorded by this network");
-    if (dy.rows() != static_cast<Eigen::Index>(output_size()) ||
-        dy.cols() != tape.input.cols())
+    if (dy.rows() != static_cast<Eigen::Index>(output_size()) || dy.cols() != tape.input.cols())
       throw dimension_error::create("mlp backward", "output gradient",
                                     {output_size(), tape.input.cols()}, {dy.rows(), dy.cols()});
     if (grad.size() != params_.size()) grad = vector::Zero(params_.size());

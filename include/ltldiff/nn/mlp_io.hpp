@@ -41,7 +41,8 @@ void put(safetensors& st, const mlp<Scalar>& net, const std::string& prefix = ""
 }
 
 // Reads the architecture from the metadata under `prefix`.
-[[nodiscard]] inline mlp_config read_mlp_config(const safetensors& st, const std::string& prefix = "") {
+[[nodiscard]] inline mlp_config read_mlp_config(const safetensors& st,
+                                                const std::string& prefix = "") {
   mlp_config c;
   const std::string_view widths = metadata_field(st, prefix + "widths", "MLP");
   for (std::size_t at = 0;;) {
@@ -58,8 +59,8 @@ void put(safetensors& st, const mlp<Scalar>& net, const std::string& prefix = ""
     throw format_error::create(st.source(), "",
                                "metadata '" + prefix + "activation': " + std::string(e.what()));
   }
-  c.film_dim = metadata_count(st, prefix + "film_dim",
-                                      metadata_field(st, prefix + "film_dim", "MLP"));
+  c.film_dim =
+      metadata_count(st, prefix + "film_dim", metadata_field(st, prefix + "film_dim", "MLP"));
   return c;
 }
 
@@ -94,12 +95,14 @@ void get(const safetensors& st, mlp<Scalar>& net, const std::string& prefix = ""
     if (stored.widths != c.widths || stored.hidden != c.hidden || stored.film_dim != c.film_dim)
       throw format_error::create(
           st.source(), "",
-          "the MLP '" + prefix + "' in the file has another architecture (widths, activation or film_dim)");
+          "the MLP '" + prefix +
+              "' in the file has another architecture (widths, activation or film_dim)");
   }
   check_tensors<Scalar>(st, net.config(), prefix);
   for (std::size_t l = 0; l < net.layers(); ++l) {
     const std::string at = prefix + "layers." + std::to_string(l) + ".";
-    net.weight(l) = st.get_matrix<Scalar>(at + "weight", net.weight(l).rows(), net.weight(l).cols());
+    net.weight(l) =
+        st.get_matrix<Scalar>(at + "weight", net.weight(l).rows(), net.weight(l).cols());
     net.bias(l) = st.get_vector<Scalar>(at + "bias", net.bias(l).size());
     if (net.film(l)) {
       net.film_weight(l) = st.get_matrix<Scalar>(at + "film.weight", net.film_weight(l).rows(),

@@ -59,16 +59,15 @@ class adam {
     const Scalar c2 = Scalar(1) - std::pow(o.beta2, Scalar(step_));
     if (o.weight_decay != 0 && !o.decoupled_weight_decay) {
       m_ = o.beta1 * m_ + (1 - o.beta1) * (grad + o.weight_decay * params);
-      v_.array() = o.beta2 * v_.array() +
-                   (1 - o.beta2) * (grad + o.weight_decay * params).array().square();
+      v_.array() =
+          o.beta2 * v_.array() + (1 - o.beta2) * (grad + o.weight_decay * params).array().square();
     } else {
       m_ = o.beta1 * m_ + (1 - o.beta1) * grad;
       v_.array() = o.beta2 * v_.array() + (1 - o.beta2) * grad.array().square();
     }
     if (o.weight_decay != 0 && o.decoupled_weight_decay)
       params *= Scalar(1) - o.learning_rate * o.weight_decay;
-    params.array() -=
-        o.learning_rate * (m_.array() / c1) / ((v_.array() / c2).sqrt() + o.epsilon);
+    params.array() -= o.learning_rate * (m_.array() / c1) / ((v_.array() / c2).sqrt() + o.epsilon);
   }
 
  private:

@@ -41,10 +41,14 @@ enum class dtype : std::uint8_t { f16, bf16, f32, f64 };
 
 [[nodiscard]] constexpr std::string_view to_string(dtype t) noexcept {
   switch (t) {
-    case dtype::f16: return "F16";
-    case dtype::bf16: return "BF16";
-    case dtype::f32: return "F32";
-    case dtype::f64: return "F64";
+    case dtype::f16:
+      return "F16";
+    case dtype::bf16:
+      return "BF16";
+    case dtype::f32:
+      return "F32";
+    case dtype::f64:
+      return "F64";
   }
   return "?";
 }
@@ -53,9 +57,12 @@ enum class dtype : std::uint8_t { f16, bf16, f32, f64 };
 [[nodiscard]] constexpr std::size_t element_size(dtype t) noexcept {
   switch (t) {
     case dtype::f16:
-    case dtype::bf16: return 2;
-    case dtype::f32: return 4;
-    case dtype::f64: return 8;
+    case dtype::bf16:
+      return 2;
+    case dtype::f32:
+      return 4;
+    case dtype::f64:
+      return 8;
   }
   return 0;
 }
@@ -212,9 +219,9 @@ inline std::size_t safetensors::checked_byte_count(std::string_view name, dtype 
                                "invalid dtype value " + std::to_string(static_cast<int>(type)));
   for (const std::int64_t d : shape)
     if (d < 0)
-      throw format_error::create(source_, name,
-                                 "negative dimension " + std::to_string(d) + " in shape " +
-                                     detail::format_shape(shape));
+      throw format_error::create(
+          source_, name,
+          "negative dimension " + std::to_string(d) + " in shape " + detail::format_shape(shape));
   const auto n = detail::byte_count(shape, element_size(type));
   if (!n)
     throw format_error::create(source_, name,
@@ -263,15 +270,18 @@ inline const tensor& safetensors::checked(std::string_view name, dtype type,
                                                    std::string_view source = "<memory>") {
   using detail::fail_at;
   if (bytes.size() < 8)
-    fail_at(source, 0, "", "file has " + std::to_string(bytes.size()) +
-                               " bytes, too short for the 8-byte header length");
+    fail_at(source, 0, "",
+            "file has " + std::to_string(bytes.size()) +
+                " bytes, too short for the 8-byte header length");
   const std::uint64_t n = detail::load_u64_le(bytes.data());
   if (n > detail::max_header_size)
-    fail_at(source, 0, "", "header length " + std::to_string(n) + " exceeds the limit of " +
-                               std::to_string(detail::max_header_size) + " bytes");
+    fail_at(source, 0, "",
+            "header length " + std::to_string(n) + " exceeds the limit of " +
+                std::to_string(detail::max_header_size) + " bytes");
   if (n > bytes.size() - 8)
-    fail_at(source, 0, "", "truncated: header says " + std::to_string(n) + " bytes, file has " +
-                               std::to_string(bytes.size() - 8) + " after the 8-byte length");
+    fail_at(source, 0, "",
+            "truncated: header says " + std::to_string(n) + " bytes, file has " +
+                std::to_string(bytes.size() - 8) + " after the 8-byte length");
   const std::size_t data_start = 8 + static_cast<std::size_t>(n);
   const std::uint64_t buffer_size = bytes.size() - data_start;
   detail::parsed_header h = detail::read_header(
@@ -299,9 +309,9 @@ inline const tensor& safetensors::checked(std::string_view name, dtype type,
               offsets(e) + " hold " + std::to_string(e.end - e.begin) + " bytes, but " + what() +
                   " needs " + std::to_string(*need));
     if (e.end > buffer_size)
-      fail_at(source, e.offsets_at, e.name,
-              offsets(e) + " run past the end of the " + std::to_string(buffer_size) +
-                  "-byte buffer");
+      fail_at(
+          source, e.offsets_at, e.name,
+          offsets(e) + " run past the end of the " + std::to_string(buffer_size) + "-byte buffer");
     types.push_back(*type);
   }
 
@@ -335,9 +345,8 @@ inline const tensor& safetensors::checked(std::string_view name, dtype type,
   for (std::size_t i = 0; i < h.entries.size(); ++i) {
     detail::header_entry& e = h.entries[i];
     const auto* first = bytes.data() + data_start + e.begin;
-    st.add(std::move(e.name),
-           tensor{types[i], std::move(e.shape),
-                  std::vector<unsigned char>(first, first + (e.end - e.begin))});
+    st.add(std::move(e.name), tensor{types[i], std::move(e.shape),
+                                     std::vector<unsigned char>(first, first + (e.end - e.begin))});
   }
   return st;
 }

@@ -19,9 +19,9 @@ void write_sinusoidal_embedding(double t, Eigen::MatrixBase<Derived> const& out_
   auto& out = const_cast<Eigen::MatrixBase<Derived>&>(out_);  // Eigen's idiom for writable blocks
   const Eigen::Index dim = out.size();
   if (dim < 2 || dim % 2 != 0)
-    throw dimension_error::create("time embedding: dimension " + std::to_string(dim) +
-                                      " is not even and positive",
-                                  2, static_cast<std::size_t>(dim));
+    throw dimension_error::create(
+        "time embedding: dimension " + std::to_string(dim) + " is not even and positive", 2,
+        static_cast<std::size_t>(dim));
   using S = typename Derived::Scalar;
   const Eigen::Index h = dim / 2;
   for (Eigen::Index k = 0; k < h; ++k) {

@@ -48,10 +48,11 @@ class chat_model {
   explicit chat_model(chat_endpoint endpoint) : e_(std::move(endpoint)) {
     if (e_.base_url.empty())
       throw error("chat model: no base URL (set --endpoint or LTLDIFF_LLM_BASE_URL)");
-    if (e_.model.empty()) throw error("chat model: no model name (set --model or LTLDIFF_LLM_MODEL)");
+    if (e_.model.empty())
+      throw error("chat model: no model name (set --model or LTLDIFF_LLM_MODEL)");
     const std::size_t scheme = e_.base_url.find("://");
-    if (scheme == std::string::npos ||
-        (e_.base_url.compare(0, scheme, "http") != 0 && e_.base_url.compare(0, scheme, "https") != 0))
+    if (scheme == std::string::npos || (e_.base_url.compare(0, scheme, "http") != 0 &&
+                                        e_.base_url.compare(0, scheme, "https") != 0))
       throw error("chat model: base URL '" + e_.base_url + "' must start with http:// or https://");
     const std::size_t path = e_.base_url.find('/', scheme + 3);
     host_ = e_.base_url.substr(0, path);
@@ -65,12 +66,13 @@ class chat_model {
   // Throws ltldiff::error naming the URL, the HTTP status or transport error, and the number
   // of attempts; a reply without choices[0].message.content is "malformed".
   std::string operator()(std::string_view system, std::string_view user) {
-    const std::string body =
-        nlohmann::json{{"model", e_.model},
-                       {"temperature", e_.temperature},
-                       {"messages",
-                        {{{"role", "system"}, {"content", system}}, {{"role", "user"}, {"content", user}}}}}
-            .dump();
+    const std::string body = nlohmann::json{
+        {"model", e_.model},
+        {"temperature", e_.temperature},
+        {"messages",
+         {{{"role", "system"}, {"content", system}},
+          {{"role", "user"},
+           {"content", user}}}}}.dump();
     const std::string url = host_ + path_;
     std::chrono::milliseconds wait = e_.backoff;
     std::string last;
@@ -110,9 +112,10 @@ class chat_model {
       throw error("chat model: malformed reply from " + url + ": not JSON (" + e.what() + ")");
     }
     const nlohmann::json* c = nullptr;
-    if (j.is_object() && j.contains("choices") && j["choices"].is_array() && !j["choices"].empty() &&
-        j["choices"][0].is_object() && j["choices"][0].contains("message") &&
-        j["choices"][0]["message"].is_object() && j["choices"][0]["message"].contains("content"))
+    if (j.is_object() && j.contains("choices") && j["choices"].is_array() &&
+        !j["choices"].empty() && j["choices"][0].is_object() &&
+        j["choices"][0].contains("message") && j["choices"][0]["message"].is_object() &&
+        j["choices"][0]["message"].contains("content"))
       c = &j["choices"][0]["message"]["content"];
     if (!c || !c->is_string())
       throw error("chat model: malformed reply from " + url +

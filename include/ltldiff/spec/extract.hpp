@@ -31,8 +31,10 @@ struct extracted_json {
   for (std::size_t i = open; i < answer.size(); ++i) {
     const char c = answer[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '{') {

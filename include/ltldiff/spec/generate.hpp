@@ -33,7 +33,9 @@ concept language_model = requires(M& m, std::string_view s) {
 enum class candidate_status { kept, duplicate, rejected };
 
 [[nodiscard]] constexpr std::string_view to_string(candidate_status s) noexcept {
-  return s == candidate_status::kept ? "kept" : s == candidate_status::duplicate ? "duplicate" : "rejected";
+  return s == candidate_status::kept        ? "kept"
+         : s == candidate_status::duplicate ? "duplicate"
+                                            : "rejected";
 }
 
 struct candidate {
@@ -58,10 +60,10 @@ struct generation_result {
 };
 
 struct generate_options {
-  std::size_t k = 10;                 // candidates to ask for (the paper: ten)
-  spec_options validation;            // passed to task_spec::parse
-  bool reexamine = true;              // ask the model to choose among distinct candidates
-  std::function<void(const candidate&)> on_candidate;     // progress, after each candidate
+  std::size_t k = 10;       // candidates to ask for (the paper: ten)
+  spec_options validation;  // passed to task_spec::parse
+  bool reexamine = true;    // ask the model to choose among distinct candidates
+  std::function<void(const candidate&)> on_candidate;  // progress, after each candidate
 };
 
 namespace detail {
@@ -86,7 +88,8 @@ struct examined_candidate {
 
 // Extracts, validates and lints one answer. A rejection is a value: the extraction's reason,
 // the validation or automaton error's message, or the lint finding.
-[[nodiscard]] inline examined_candidate examine_candidate(std::string_view answer, std::size_t index,
+[[nodiscard]] inline examined_candidate examine_candidate(std::string_view answer,
+                                                          std::size_t index,
                                                           const spec_options& validation) {
   const extracted_json ex = extract_json_object(answer);
   if (!ex.ok()) return {std::nullopt, ex.reason};
@@ -126,8 +129,8 @@ template <language_model Model>
                                               const generate_options& options = {}) {
   generation_result result;
   auto& report = result.report;
-  std::vector<task_spec> specs;            // the kept candidates, in order
-  std::vector<std::size_t> spec_of;        // candidate → index into specs (duplicates too)
+  std::vector<task_spec> specs;      // the kept candidates, in order
+  std::vector<std::size_t> spec_of;  // candidate → index into specs (duplicates too)
   std::map<std::pair<std::vector<std::string>, std::string>, std::size_t> seen;  // → candidate
   for (std::size_t i = 1; i <= options.k; ++i) {
     candidate c;
@@ -230,8 +233,9 @@ template <language_model Model>
       if (size(s) > size(best) || (size(s) == size(best) && len(s) < len(best))) best = s;
     }
     chosen = best;
-    const auto valid = std::count_if(report.candidates.begin(), report.candidates.end(),
-                                     [](const candidate& c) { return c.status != candidate_status::rejected; });
+    const auto valid =
+        std::count_if(report.candidates.begin(), report.candidates.end(),
+                      [](const candidate& c) { return c.status != candidate_status::rejected; });
     report.selection += "the largest group of equivalent candidates (" +
                         std::to_string(group_size[group_of[best]]) + " of " +
                         std::to_string(valid) + " valid), shortest formula";

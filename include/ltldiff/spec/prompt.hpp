@@ -11,7 +11,8 @@ namespace ltldiff::spec {
 
 // The paper's system prompt, verbatim (also data/prompts/paper_system_prompt.txt; a test keeps
 // the two equal).
-inline constexpr std::string_view paper_system_prompt = R"(You are an expert in robotics and formal methods.
+inline constexpr std::string_view paper_system_prompt =
+    R"(You are an expert in robotics and formal methods.
 
 Given a task description, produce ONLY valid JSON with the fields:
 {
@@ -58,7 +59,11 @@ inline constexpr std::string_view reexamine_system_prompt =
   s.append(description);
   s += "\n\nCandidate specifications:\n";
   for (std::size_t i = 0; i < candidates_json.size(); ++i)
-    s.append("[").append(std::to_string(i + 1)).append("] ").append(candidates_json[i]).append("\n");
+    s.append("[")
+        .append(std::to_string(i + 1))
+        .append("] ")
+        .append(candidates_json[i])
+        .append("\n");
   s += "\nRe-examine the task description and the target condition, and choose the candidate "
        "whose LTL formula encodes the task most faithfully: the order of events, the "
        "coordination between agents, and the target condition. Answer with the number of the "

@@ -147,7 +147,8 @@ inline task_spec task_spec::parse(std::string_view text, std::string_view source
     why = why.substr(why.find(']') + 2);
     std::optional<std::size_t> where;
     if (const auto q = why.find('\''); q != std::string::npos)
-      if (const auto p = text.find(why.substr(q + 1, why.rfind('\'') - q - 1)); p != std::string_view::npos)
+      if (const auto p = text.find(why.substr(q + 1, why.rfind('\'') - q - 1));
+          p != std::string_view::npos)
         where = p;
     throw fail("", where, "malformed JSON: " + why);
   }
@@ -181,7 +182,8 @@ inline task_spec task_spec::parse(std::string_view text, std::string_view source
   for (std::size_t i = 0; i < props.size(); ++i) {
     const std::string n = std::to_string(i + 1);
     if (!props[i].is_string() || props[i].get<std::string>().empty())
-      throw fail("propositions", at("propositions", i), "proposition " + n + " must be a non-empty string");
+      throw fail("propositions", at("propositions", i),
+                 "proposition " + n + " must be a non-empty string");
     const std::string text_i = props[i].get<std::string>();
     if (auto [it, fresh] = by_text.emplace(text_i, i); !fresh)
       throw fail("propositions", at("propositions", i),
@@ -223,8 +225,10 @@ inline task_spec task_spec::parse(std::string_view text, std::string_view source
   std::vector<bool> used(s.props_.size());
   s.formula_ = ltlf::copy(raw, parsed, s.store_, [&](const std::string& name) {
     std::optional<std::size_t> index;
-    if (auto it = by_text.find(name); it != by_text.end()) index = it->second;
-    else if (auto it2 = by_id.find(name); it2 != by_id.end()) index = it2->second;
+    if (auto it = by_text.find(name); it != by_text.end())
+      index = it->second;
+    else if (auto it2 = by_id.find(name); it2 != by_id.end())
+      index = it2->second;
     else if (name.size() >= 2 && name[0] == 'p' &&
              name.find_first_not_of("0123456789", 1) == std::string::npos && name[1] != '0') {
       const std::size_t k = name.size() <= 6 ? std::stoul(name.substr(1)) : 0;
@@ -249,7 +253,8 @@ inline task_spec task_spec::parse(std::string_view text, std::string_view source
     if (used[i]) continue;
     const std::string why = "proposition " + std::to_string(i + 1) + " ('" + s.props_[i] +
                             "') is declared but the formula never uses it";
-    if (options.unused_propositions_are_errors) throw fail("propositions", at("propositions", i), why);
+    if (options.unused_propositions_are_errors)
+      throw fail("propositions", at("propositions", i), why);
     s.warnings_.push_back(why);
   }
   for (const auto& [key, value] : j.items())

@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "ltldiff/trajectory/traits.hpp"
 #include "ltldiff/error.hpp"
+#include "ltldiff/trajectory/traits.hpp"
 
 namespace ltldiff::trajectory {
 
@@ -28,23 +28,22 @@ struct predicate {
 
 namespace detail {
 
-inline void check_region(const joint_layout& l, std::size_t agent, std::size_t first,
-                         std::size_t k, const std::string& name) {
+inline void check_region(const joint_layout& l, std::size_t agent, std::size_t first, std::size_t k,
+                         const std::string& name) {
   if (agent >= l.agents)
     throw error("predicate '" + name + "': agent " + std::to_string(agent) + " of " +
                 std::to_string(l.agents));
   if (k == 0 || first + k > l.dim)
-    throw dimension_error::create("predicate '" + name + "': coordinates " +
-                                      std::to_string(first) + ".." + std::to_string(first + k) +
-                                      " past the state's " + std::to_string(l.dim),
+    throw dimension_error::create("predicate '" + name + "': coordinates " + std::to_string(first) +
+                                      ".." + std::to_string(first + k) + " past the state's " +
+                                      std::to_string(l.dim),
                                   first + k, l.dim);
 }
 
 // The joint trajectory a predicate is given must have the layout it was made for.
 inline void check_joint(const joint_layout& l, std::size_t size, std::size_t step,
                         const std::string& name) {
-  if (size != l.size() || step >= l.horizon)
-  {
+  if (size != l.size() || step >= l.horizon) {
     if (size != l.size())
       throw dimension_error::create("predicate '" + name + "'", "joint trajectory entries",
                                     l.size(), size);
@@ -104,7 +103,8 @@ template <class Scalar>
               outside += o * o;
               // Distance to the nearer face in this coordinate (inside the slab).
               const Scalar face = std::min(p - lo[i], hi[i] - p);
-              if (face < inside) inside = face, nearest = i, nearest_sign = p - lo[i] < hi[i] - p ? 1 : -1;
+              if (face < inside)
+                inside = face, nearest = i, nearest_sign = p - lo[i] < hi[i] - p ? 1 : -1;
             }
             if (outside > 0) {
               const Scalar r = std::sqrt(outside);

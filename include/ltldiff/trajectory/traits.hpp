@@ -23,8 +23,7 @@ struct trajectory_traits;
 
 // Fixed-size Eigen matrices, one row per step: Eigen::Matrix<S, H, D> (either storage order).
 template <class S, int H, int D, int Options>
-  requires(H > 0 && D > 0)
-struct trajectory_traits<Eigen::Matrix<S, H, D, Options, H, D>> {
+requires(H > 0 && D > 0) struct trajectory_traits<Eigen::Matrix<S, H, D, Options, H, D>> {
   using type = Eigen::Matrix<S, H, D, Options, H, D>;
   using scalar = S;
   static constexpr std::size_t horizon = H;

@@ -16,11 +16,12 @@ int run(args& a) {
   if (!props_text) throw usage_error("missing --props (the task's propositions, comma-separated)");
   if (format != "csv" && format != "json")
     throw usage_error("--format must be csv or json, not '" + format + "'");
-  const std::size_t dim = dim_text ? parse_number<std::size_t>(*dim_text, "--dim", 1)
-                                   : ltlf::paper_embedding_dim;
+  const std::size_t dim =
+      dim_text ? parse_number<std::size_t>(*dim_text, "--dim", 1) : ltlf::paper_embedding_dim;
   const std::vector<std::string> props = split_list(*props_text);
   ltlf::formula_store store;
-  const std::vector<float> z = ltlf::embed<float>(store, ltlf::parse(store, in.formula()), props, dim);
+  const std::vector<float> z =
+      ltlf::embed<float>(store, ltlf::parse(store, in.formula()), props, dim);
   std::string out = format == "json" ? "[" : "";
   for (std::size_t i = 0; i < z.size(); ++i) {
     if (i) out += ',';

@@ -32,12 +32,15 @@ model_fn make_model(const std::optional<std::string>& replay, const std::optiona
   auto m = std::make_shared<spec::chat_model>(e);
   return [m](std::string_view s, std::string_view u) { return (*m)(s, u); };
 #else
-  throw error("this ltldiff was built without HTTP support (install libcpp-httplib-dev and "
-              "reconfigure); use --replay FILE");
+  throw error(
+      "this ltldiff was built without HTTP support (install libcpp-httplib-dev and "
+      "reconfigure); use --replay FILE");
 #endif
 }
 
-std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+std::string first_line(const std::string& s) {
+  return s.substr(0, s.find('\n'));
+}
 
 int run(args& a) {
   const auto task_file = a.option("--task-file");

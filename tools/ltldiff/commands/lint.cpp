@@ -19,7 +19,8 @@ int run(args& a) {
     std::cout << s.task() << ": " << s.ltl_formula() << '\n';
     r = ltlf::lint(s.store(), s.formula(), s.atoms());
   } else {
-    const std::vector<std::string> declared = props ? split_list(*props) : std::vector<std::string>{};
+    const std::vector<std::string> declared =
+        props ? split_list(*props) : std::vector<std::string>{};
     ltlf::formula_store store;
     r = ltlf::lint(store, ltlf::parse(store, arg), declared);
   }

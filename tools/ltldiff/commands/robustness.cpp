@@ -45,7 +45,8 @@ int run(args& a) {
 
 const command robustness_command{
     "robustness", "quantitative satisfaction of a formula on real-valued signals",
-    "usage: ltldiff robustness (FORMULA | -f FILE) SIGNALS.csv [--smooth TEMP] [--bottom B] [--grad]\n"
+    "usage: ltldiff robustness (FORMULA | -f FILE) SIGNALS.csv [--smooth TEMP] [--bottom B] "
+    "[--grad]\n"
     "\n"
     "Prints the robustness at step 0 ('inf'/'-inf' where the semantics gives them): > 0 means\n"
     "satisfied, < 0 violated. SIGNALS.csv has a header of proposition names and one row of\n"

@@ -49,7 +49,8 @@ class ltlmag_core {
                         .append(" disagree on their conditioning (embedding or observation size)"));
     }
     if (g_ != nullptr && g_->config().joint_size != joint_size())
-      throw dimension_error::create("ltlmag", "the regressor's joint size (agents × trajectory size)",
+      throw dimension_error::create("ltlmag",
+                                    "the regressor's joint size (agents × trajectory size)",
                                     joint_size(), g_->config().joint_size);
   }
 
@@ -88,7 +89,7 @@ class ltlmag_core {
     for (std::size_t n = 0; n < pi_.size(); ++n) {
       const denoiser<Scalar>& p = *pi_[n];
       const auto at = static_cast<Eigen::Index>(n);
-      const matrix on = o == 0     ? none
+      const matrix on = o == 0       ? none
                         : joint_form ? matrix(obs.middleRows(at * o, o))
                                      : matrix(obs.col(at));
       p.network().prepare(s.ws_[n], p.condition(p.conditioned() ? matrix(z) : none, on), steps);
@@ -156,7 +157,8 @@ class ltlmag_core {
   void check_running(const state& s, const char* what) const {
     if (s.steps_ != plan_.size() || s.ws_.size() != pi_.size() ||
         s.x_.rows() != static_cast<Eigen::Index>(joint_size()))
-      throw error(std::string("ltlmag: ") + what + "(): the state was not prepared by this sampler");
+      throw error(std::string("ltlmag: ") + what +
+                  "(): the state was not prepared by this sampler");
     if (s.done())
       throw error(std::string("ltlmag: ") + what + "(): all " + std::to_string(s.steps_) +
                   " steps are done");

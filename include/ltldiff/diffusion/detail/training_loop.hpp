@@ -30,7 +30,8 @@ train_report run_training(nn::mlp<Scalar>& net, const train_options& o, BatchLos
   report.losses.reserve(o.steps);
   const auto start = std::chrono::steady_clock::now();
   auto rate = [&](std::size_t done) {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return s > 0 ? double(done) / s : 0.0;
   };
   std::size_t logged = 0;

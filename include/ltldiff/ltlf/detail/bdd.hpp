@@ -36,8 +36,10 @@ class bdd_manager {
   [[nodiscard]] std::uint64_t any_sat(id a) const noexcept {
     std::uint64_t letter = 0;
     while (a > one) {
-      if (nodes_[a].lo != zero) a = nodes_[a].lo;
-      else letter |= std::uint64_t{1} << nodes_[a].var, a = nodes_[a].hi;
+      if (nodes_[a].lo != zero)
+        a = nodes_[a].lo;
+      else
+        letter |= std::uint64_t{1} << nodes_[a].var, a = nodes_[a].hi;
     }
     return letter;
   }
@@ -65,7 +67,8 @@ class bdd_manager {
   struct node_hash {
     std::size_t operator()(const node& n) const noexcept {
       std::uint64_t h = (std::uint64_t{n.lo} << 32 | n.hi) * 0x9E3779B97F4A7C15ull;
-      return static_cast<std::size_t>(h ^ (h >> 31) ^ (std::uint64_t{n.var} * 0xC2B2AE3D27D4EB4Full));
+      return static_cast<std::size_t>(h ^ (h >> 31) ^
+                                      (std::uint64_t{n.var} * 0xC2B2AE3D27D4EB4Full));
     }
   };
 

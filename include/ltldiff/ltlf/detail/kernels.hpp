@@ -38,8 +38,14 @@ inline bool apply_pointwise(op k, word* out, const word* a, const word* b, std::
     case op::equiv:
       for (std::size_t j = 0; j < n; ++j) out[j] = ~(a[j] ^ b[j]);
       return true;
-    case op::atom: case op::next: case op::weak_next: case op::eventually: case op::always:
-    case op::until: case op::release: case op::weak_until:
+    case op::atom:
+    case op::next:
+    case op::weak_next:
+    case op::eventually:
+    case op::always:
+    case op::until:
+    case op::release:
+    case op::weak_until:
       return false;
   }
   return false;
@@ -49,11 +55,24 @@ inline bool apply_pointwise(op k, word* out, const word* a, const word* b, std::
 // a U b, F a and ¬(a R b) = ¬a U ¬b are false there, a W b and G a are true.
 [[nodiscard]] constexpr bool end_value(op k) noexcept {
   switch (k) {
-    case op::weak_until: case op::always: return true;
-    case op::until: case op::eventually: case op::release: return false;
+    case op::weak_until:
+    case op::always:
+      return true;
+    case op::until:
+    case op::eventually:
+    case op::release:
+      return false;
     // Not carry chains: the value is unused.
-    case op::true_: case op::false_: case op::atom: case op::not_: case op::next:
-    case op::weak_next: case op::and_: case op::or_: case op::implies: case op::equiv:
+    case op::true_:
+    case op::false_:
+    case op::atom:
+    case op::not_:
+    case op::next:
+    case op::weak_next:
+    case op::and_:
+    case op::or_:
+    case op::implies:
+    case op::equiv:
       return false;
   }
   return false;
@@ -145,8 +164,13 @@ inline bool run_bitparallel(std::span<const instruction> code, std::span<const s
                 [&](std::size_t j, word& x, word& y) { x = ~(a[j] & b[j]), y = ~b[j]; }, true,
                 has_last, last_mask, inject);
             break;
-          case op::true_: case op::false_: case op::not_: case op::and_: case op::or_:
-          case op::implies: case op::equiv:
+          case op::true_:
+          case op::false_:
+          case op::not_:
+          case op::and_:
+          case op::or_:
+          case op::implies:
+          case op::equiv:
             break;  // pointwise: done by apply_pointwise
         }
       if (has_last) out[n - 1] &= last_mask;  // keep padding zero
@@ -231,8 +255,13 @@ inline std::vector<bool> run_batch(std::span<const instruction> code,
               for (std::size_t j = n; j-- > 0;)
                 out[j] = c = (alive[j] & b[j] & (a[j] | c)) | ~alive[j];
               break;
-            case op::true_: case op::false_: case op::not_: case op::and_: case op::or_:
-            case op::implies: case op::equiv:
+            case op::true_:
+            case op::false_:
+            case op::not_:
+            case op::and_:
+            case op::or_:
+            case op::implies:
+            case op::equiv:
               break;  // pointwise: done by apply_pointwise
           }
         carry[i] = c;

@@ -18,7 +18,7 @@ struct token {
   op oper;            // for unary, binary, constant
   std::size_t begin;  // byte offset in the input
   std::size_t end;
-  std::string name;   // for atoms: the unquoted, unescaped name
+  std::string name;  // for atoms: the unquoted, unescaped name
 };
 
 // Bare atoms (docs/ltlf.md, "Propositions"): a word that starts with a lowercase letter or '_'
@@ -26,7 +26,9 @@ struct token {
 [[nodiscard]] constexpr bool is_atom_start(char c) noexcept {
   return (c >= 'a' && c <= 'z') || c == '_';
 }
-[[nodiscard]] constexpr bool is_upper(char c) noexcept { return c >= 'A' && c <= 'Z'; }
+[[nodiscard]] constexpr bool is_upper(char c) noexcept {
+  return c >= 'A' && c <= 'Z';
+}
 [[nodiscard]] constexpr bool is_word_char(char c) noexcept {
   return is_atom_start(c) || is_upper(c) || (c >= '0' && c <= '9');
 }
@@ -130,11 +132,21 @@ inline void append_atom(std::string& out, std::string_view name) {
         continue;
       }
       switch (c) {
-        case 'X': sym(tok::unary, op::next, 1); continue;
-        case 'N': sym(tok::unary, op::weak_next, 1); continue;
-        case 'F': sym(tok::unary, op::eventually, 1); continue;
-        case 'G': sym(tok::unary, op::always, 1); continue;
-        case 'U': case 'R': case 'W':
+        case 'X':
+          sym(tok::unary, op::next, 1);
+          continue;
+        case 'N':
+          sym(tok::unary, op::weak_next, 1);
+          continue;
+        case 'F':
+          sym(tok::unary, op::eventually, 1);
+          continue;
+        case 'G':
+          sym(tok::unary, op::always, 1);
+          continue;
+        case 'U':
+        case 'R':
+        case 'W':
           if (!alone)
             fail(i, std::string("binary operator '") + c +
                         "' must stand apart from the letters next to it");

@@ -33,7 +33,8 @@ template <class Atom>
                                              const std::vector<std::string>& atoms) {
   std::vector<int> vars(store.atoms().size(), -1);
   for (std::size_t i = 0; i < atoms.size(); ++i)
-    if (auto a = store.find_atom(atom_traits<Atom>::from_string(atoms[i]))) vars[*a] = static_cast<int>(i);
+    if (auto a = store.find_atom(atom_traits<Atom>::from_string(atoms[i])))
+      vars[*a] = static_cast<int>(i);
   return vars;
 }
 
@@ -52,23 +53,49 @@ class progression {
     formula r;
     const auto n = [&](int i, bool ng) { return nnf(f[i], ng); };
     switch (f.kind()) {
-      case op::true_: r = neg ? ff_ : tt_; break;
-      case op::false_: r = neg ? tt_ : ff_; break;
-      case op::atom: r = neg ? s_.make(op::not_, f) : f; break;
-      case op::not_: r = n(0, !neg); break;
-      case op::and_: r = neg ? disj({n(0, true), n(1, true)}) : conj({n(0, false), n(1, false)}); break;
-      case op::or_: r = neg ? conj({n(0, true), n(1, true)}) : disj({n(0, false), n(1, false)}); break;
-      case op::implies: r = neg ? conj({n(0, false), n(1, true)}) : disj({n(0, true), n(1, false)}); break;
+      case op::true_:
+        r = neg ? ff_ : tt_;
+        break;
+      case op::false_:
+        r = neg ? tt_ : ff_;
+        break;
+      case op::atom:
+        r = neg ? s_.make(op::not_, f) : f;
+        break;
+      case op::not_:
+        r = n(0, !neg);
+        break;
+      case op::and_:
+        r = neg ? disj({n(0, true), n(1, true)}) : conj({n(0, false), n(1, false)});
+        break;
+      case op::or_:
+        r = neg ? conj({n(0, true), n(1, true)}) : disj({n(0, false), n(1, false)});
+        break;
+      case op::implies:
+        r = neg ? conj({n(0, false), n(1, true)}) : disj({n(0, true), n(1, false)});
+        break;
       case op::equiv:
         r = neg ? disj({conj({n(0, false), n(1, true)}), conj({n(0, true), n(1, false)})})
                 : disj({conj({n(0, false), n(1, false)}), conj({n(0, true), n(1, true)})});
         break;
-      case op::next: r = s_.make(neg ? op::weak_next : op::next, n(0, neg)); break;
-      case op::weak_next: r = s_.make(neg ? op::next : op::weak_next, n(0, neg)); break;
-      case op::eventually: r = s_.make(neg ? op::always : op::eventually, n(0, neg)); break;
-      case op::always: r = s_.make(neg ? op::eventually : op::always, n(0, neg)); break;
-      case op::until: r = s_.make(neg ? op::release : op::until, n(0, neg), n(1, neg)); break;
-      case op::release: r = s_.make(neg ? op::until : op::release, n(0, neg), n(1, neg)); break;
+      case op::next:
+        r = s_.make(neg ? op::weak_next : op::next, n(0, neg));
+        break;
+      case op::weak_next:
+        r = s_.make(neg ? op::next : op::weak_next, n(0, neg));
+        break;
+      case op::eventually:
+        r = s_.make(neg ? op::always : op::eventually, n(0, neg));
+        break;
+      case op::always:
+        r = s_.make(neg ? op::eventually : op::always, n(0, neg));
+        break;
+      case op::until:
+        r = s_.make(neg ? op::release : op::until, n(0, neg), n(1, neg));
+        break;
+      case op::release:
+        r = s_.make(neg ? op::until : op::release, n(0, neg), n(1, neg));
+        break;
       case op::weak_until:  // !(a W b) = !b U (!a & !b)
         r = neg ? s_.make(op::until, n(1, true), conj({n(0, true), n(1, true)}))
                 : s_.make(op::weak_until, n(0, false), n(1, false));
@@ -97,8 +124,9 @@ class progression {
       c.erase(std::unique(c.begin(), c.end()), c.end());
     }
     std::sort(cubes.begin(), cubes.end(), [&](const auto& x, const auto& y) {
-      return x.size() != y.size() ? x.size() < y.size()
-                                  : std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), by_id);
+      return x.size() != y.size()
+                 ? x.size() < y.size()
+                 : std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), by_id);
     });
     std::vector<std::vector<formula>> kept;
     for (const auto& c : cubes) {
@@ -122,35 +150,64 @@ class progression {
   // must satisfy, and whether the trace may end here. f in NNF.
   formula prog(formula f, std::uint64_t letter) {
     switch (f.kind()) {
-      case op::true_: case op::false_: return f;
-      case op::atom: return holds_atom(f, letter) ? tt_ : ff_;
-      case op::not_: return holds_atom(f[0], letter) ? ff_ : tt_;
-      case op::and_: return conj({prog(f[0], letter), prog(f[1], letter)});
-      case op::or_: return disj({prog(f[0], letter), prog(f[1], letter)});
-      case op::next: case op::weak_next: return f[0];
-      case op::eventually: return disj({prog(f[0], letter), f});
-      case op::always: return conj({prog(f[0], letter), f});
-      case op::until: case op::weak_until:
+      case op::true_:
+      case op::false_:
+        return f;
+      case op::atom:
+        return holds_atom(f, letter) ? tt_ : ff_;
+      case op::not_:
+        return holds_atom(f[0], letter) ? ff_ : tt_;
+      case op::and_:
+        return conj({prog(f[0], letter), prog(f[1], letter)});
+      case op::or_:
+        return disj({prog(f[0], letter), prog(f[1], letter)});
+      case op::next:
+      case op::weak_next:
+        return f[0];
+      case op::eventually:
+        return disj({prog(f[0], letter), f});
+      case op::always:
+        return conj({prog(f[0], letter), f});
+      case op::until:
+      case op::weak_until:
         return disj({prog(f[1], letter), conj({prog(f[0], letter), f})});
-      case op::release: return conj({prog(f[1], letter), disj({prog(f[0], letter), f})});
-      case op::implies: case op::equiv: break;
+      case op::release:
+        return conj({prog(f[1], letter), disj({prog(f[0], letter), f})});
+      case op::implies:
+      case op::equiv:
+        break;
     }
     throw error("ltlf: progression needs negation normal form");
   }
   bool last(formula f, std::uint64_t letter) {
     switch (f.kind()) {
-      case op::true_: return true;
-      case op::false_: return false;
-      case op::atom: return holds_atom(f, letter);
-      case op::not_: return !holds_atom(f[0], letter);
-      case op::and_: return last(f[0], letter) && last(f[1], letter);
-      case op::or_: return last(f[0], letter) || last(f[1], letter);
-      case op::next: return false;
-      case op::weak_next: return true;
-      case op::eventually: case op::always: return last(f[0], letter);
-      case op::until: case op::release: return last(f[1], letter);
-      case op::weak_until: return last(f[1], letter) || last(f[0], letter);
-      case op::implies: case op::equiv: break;
+      case op::true_:
+        return true;
+      case op::false_:
+        return false;
+      case op::atom:
+        return holds_atom(f, letter);
+      case op::not_:
+        return !holds_atom(f[0], letter);
+      case op::and_:
+        return last(f[0], letter) && last(f[1], letter);
+      case op::or_:
+        return last(f[0], letter) || last(f[1], letter);
+      case op::next:
+        return false;
+      case op::weak_next:
+        return true;
+      case op::eventually:
+      case op::always:
+        return last(f[0], letter);
+      case op::until:
+      case op::release:
+        return last(f[1], letter);
+      case op::weak_until:
+        return last(f[1], letter) || last(f[0], letter);
+      case op::implies:
+      case op::equiv:
+        break;
     }
     throw error("ltlf: progression needs negation normal form");
   }
@@ -167,8 +224,12 @@ class progression {
     std::vector<branch> r;
     const auto self = [&](bool end) { return std::vector<branch>{{bdd_manager::one, f, end}}; };
     switch (f.kind()) {
-      case op::true_: r = {{bdd_manager::one, tt_, true}}; break;
-      case op::false_: r = {{bdd_manager::one, ff_, false}}; break;
+      case op::true_:
+        r = {{bdd_manager::one, tt_, true}};
+        break;
+      case op::false_:
+        r = {{bdd_manager::one, ff_, false}};
+        break;
       case op::atom: {
         const std::uint32_t v = var_of(f);
         r = {{bdd.var(v), tt_, true}, {bdd.nvar(v), ff_, false}};
@@ -179,12 +240,24 @@ class progression {
         r = {{bdd.nvar(v), tt_, true}, {bdd.var(v), ff_, false}};
         break;
       }
-      case op::and_: r = combine(branches(f[0], bdd), branches(f[1], bdd), true, bdd); break;
-      case op::or_: r = combine(branches(f[0], bdd), branches(f[1], bdd), false, bdd); break;
-      case op::next: r = {{bdd_manager::one, f[0], false}}; break;
-      case op::weak_next: r = {{bdd_manager::one, f[0], true}}; break;
-      case op::eventually: r = combine(branches(f[0], bdd), self(false), false, bdd); break;
-      case op::always: r = combine(branches(f[0], bdd), self(true), true, bdd); break;
+      case op::and_:
+        r = combine(branches(f[0], bdd), branches(f[1], bdd), true, bdd);
+        break;
+      case op::or_:
+        r = combine(branches(f[0], bdd), branches(f[1], bdd), false, bdd);
+        break;
+      case op::next:
+        r = {{bdd_manager::one, f[0], false}};
+        break;
+      case op::weak_next:
+        r = {{bdd_manager::one, f[0], true}};
+        break;
+      case op::eventually:
+        r = combine(branches(f[0], bdd), self(false), false, bdd);
+        break;
+      case op::always:
+        r = combine(branches(f[0], bdd), self(true), true, bdd);
+        break;
       case op::until:
       case op::weak_until: {
         const auto rest = combine(branches(f[0], bdd), self(f.is(op::weak_until)), true, bdd);
@@ -196,7 +269,9 @@ class progression {
         r = combine(branches(f[1], bdd), rest, true, bdd);
         break;
       }
-      case op::implies: case op::equiv: throw error("ltlf: progression needs negation normal form");
+      case op::implies:
+      case op::equiv:
+        throw error("ltlf: progression needs negation normal form");
     }
     return branch_memo_.emplace(f.id(), std::move(r)).first->second;
   }
@@ -214,8 +289,8 @@ class progression {
     return (letter >> var_of(atom)) & 1u;
   }
 
-  std::vector<branch> combine(const std::vector<branch>& x, const std::vector<branch>& y, bool is_and,
-                              bdd_manager& bdd) {
+  std::vector<branch> combine(const std::vector<branch>& x, const std::vector<branch>& y,
+                              bool is_and, bdd_manager& bdd) {
     std::vector<branch> out;
     std::unordered_map<std::uint64_t, std::size_t> where;  // (next, last) → index in out
     for (const branch& a : x)
@@ -225,8 +300,10 @@ class progression {
         const formula n = is_and ? conj({a.next, b.next}) : disj({a.next, b.next});
         const bool l = is_and ? a.last && b.last : a.last || b.last;
         auto [it, fresh] = where.try_emplace(std::uint64_t{n.id()} << 1 | l, out.size());
-        if (fresh) out.push_back({g, n, l});
-        else out[it->second].guard = bdd.disj(out[it->second].guard, g);
+        if (fresh)
+          out.push_back({g, n, l});
+        else
+          out[it->second].guard = bdd.disj(out[it->second].guard, g);
       }
     return out;
   }

@@ -24,8 +24,8 @@ namespace ltldiff::nn::detail {
 static_assert(std::endian::native == std::endian::little || std::endian::native == std::endian::big,
               "safetensors I/O supports little- and big-endian hosts only");
 
-[[noreturn]] inline void fail_at(std::string_view source, std::size_t byte,
-                                 std::string_view tensor, std::string_view reason) {
+[[noreturn]] inline void fail_at(std::string_view source, std::size_t byte, std::string_view tensor,
+                                 std::string_view reason) {
   throw format_error::create(source, byte, tensor, reason);
 }
 
@@ -129,16 +129,32 @@ inline void append_json_string(std::string& out, std::string_view s) {
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
-        if (c < 0x20) out += std::string("\\u00") + hex[c >> 4] + hex[c & 15];
-        else out += ch;
+        if (c < 0x20)
+          out += std::string("\\u00") + hex[c >> 4] + hex[c & 15];
+        else
+          out += ch;
     }
   }
   out += '"';
@@ -227,8 +243,9 @@ class json_reader {
         read_escape(out);
       } else if (c < 0x20) {
         constexpr char hex[] = "0123456789ABCDEF";
-        fail(offset(), "", std::string("unescaped control character 0x") + hex[c >> 4] +
-                               hex[c & 15] + " in a string");
+        fail(offset(), "",
+             std::string("unescaped control character 0x") + hex[c >> 4] + hex[c & 15] +
+                 " in a string");
       } else {
         const std::size_t n = utf8_sequence_length(text_, i_);
         if (n == 0) fail(offset(), "", "invalid UTF-8 in a string");
@@ -327,10 +344,14 @@ class json_reader {
     for (int k = 0; k < 4; ++k, ++i_) {
       const int c = peek();
       std::uint32_t d;
-      if (c >= '0' && c <= '9') d = static_cast<std::uint32_t>(c - '0');
-      else if (c >= 'a' && c <= 'f') d = static_cast<std::uint32_t>(c - 'a' + 10);
-      else if (c >= 'A' && c <= 'F') d = static_cast<std::uint32_t>(c - 'A' + 10);
-      else fail(base_ + escape_at, "", "expected 4 hex digits after \\u");
+      if (c >= '0' && c <= '9')
+        d = static_cast<std::uint32_t>(c - '0');
+      else if (c >= 'a' && c <= 'f')
+        d = static_cast<std::uint32_t>(c - 'a' + 10);
+      else if (c >= 'A' && c <= 'F')
+        d = static_cast<std::uint32_t>(c - 'A' + 10);
+      else
+        fail(base_ + escape_at, "", "expected 4 hex digits after \\u");
       v = v * 16 + d;
     }
     return v;
@@ -342,16 +363,34 @@ class json_reader {
     const int c = peek();
     ++i_;
     switch (c) {
-      case '"': out += '"'; return;
-      case '\\': out += '\\'; return;
-      case '/': out += '/'; return;
-      case 'b': out += '\b'; return;
-      case 'f': out += '\f'; return;
-      case 'n': out += '\n'; return;
-      case 'r': out += '\r'; return;
-      case 't': out += '\t'; return;
-      case 'u': break;
-      case -1: fail(base_ + at, "", "unterminated string");
+      case '"':
+        out += '"';
+        return;
+      case '\\':
+        out += '\\';
+        return;
+      case '/':
+        out += '/';
+        return;
+      case 'b':
+        out += '\b';
+        return;
+      case 'f':
+        out += '\f';
+        return;
+      case 'n':
+        out += '\n';
+        return;
+      case 'r':
+        out += '\r';
+        return;
+      case 't':
+        out += '\t';
+        return;
+      case 'u':
+        break;
+      case -1:
+        fail(base_ + at, "", "unterminated string");
       default:
         --i_;
         fail(base_ + at, "", "invalid escape '\\' followed by " + describe_next());

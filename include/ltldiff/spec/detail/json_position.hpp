@@ -16,8 +16,10 @@ struct text_position {
 [[nodiscard]] inline text_position position_of(std::string_view text, std::size_t offset) noexcept {
   text_position p;
   for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') ++p.line, p.column = 1;
-    else if ((static_cast<unsigned char>(text[i]) & 0xC0u) != 0x80u) ++p.column;
+    if (text[i] == '\n')
+      ++p.line, p.column = 1;
+    else if ((static_cast<unsigned char>(text[i]) & 0xC0u) != 0x80u)
+      ++p.column;
   }
   return p;
 }
