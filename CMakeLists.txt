@@ -125,9 +125,7 @@ if(LTLDIFF_INSTALL)
     install(EXPORT ltldiff_${c}_targets NAMESPACE ltldiff:: DESTINATION ${LTLDIFF_CMAKE_DIR}
             FILE ltldiff-${c}-targets.cmake)
   endforeach()
-  install(TARGETS ltldiff EXPORT ltldiff_all_targets)
-  install(EXPORT ltldiff_all_targets NAMESPACE ltldiff:: DESTINATION ${LTLDIFF_CMAKE_DIR}
-          FILE ltldiff-all-targets.cmake)
+  # ltldiff::ltldiff is made by the package config from the components it loads.
   configure_package_config_file(cmake/ltldiffConfig.cmake.in
     ${PROJECT_BINARY_DIR}/ltldiffConfig.cmake INSTALL_DESTINATION ${LTLDIFF_CMAKE_DIR})
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/ltldiffConfigVersion.cmake

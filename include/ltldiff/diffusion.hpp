@@ -7,6 +7,7 @@
 #include "ltldiff/diffusion/io.hpp"
 #include "ltldiff/diffusion/ltlmag.hpp"
 #include "ltldiff/diffusion/network.hpp"
+#include "ltldiff/diffusion/network_model.hpp"
 #include "ltldiff/diffusion/regressor.hpp"
 #include "ltldiff/diffusion/reverse_plan.hpp"
 #include "ltldiff/diffusion/satisfaction.hpp"

@@ -29,8 +29,11 @@ namespace ltldiff {
 // The message lives in a std::runtime_error member: copying an exception cannot throw.
 class error : public std::exception {
  public:
-  explicit error(const std::string& message) : message_(message) {}
+  [[nodiscard]] static error create(const std::string& message) { return error(message); }
   [[nodiscard]] const char* what() const noexcept override { return message_.what(); }
+
+ protected:
+  explicit error(const std::string& message) : message_(message) {}
 
  private:
   std::runtime_error message_;

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Exercises the ltldiff command line: outputs, exit codes, error messages.
-# usage: cli_test.sh /path/to/ltldiff /path/to/data
+# usage: cli_test.sh /path/to/ltldiff /path/to/data VERSION (the project's, from CMake)
 set -u
 bin=$1
 data=$2
+version=$3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 failures=0
@@ -84,6 +85,8 @@ expect check-positions-viol 1 $'0 violated\n1 satisfied\n2 violated' '' -- "$bin
 expect check-extra-prop 0 satisfied '' -- "$bin" check "$pick" --trace '{};p1,p4;p1,p2;p2,p3'
 expect check-extra-prop-x 1 violated '' -- "$bin" check 'X true' --trace a
 expect check-extra-prop-wx 0 satisfied '' -- "$bin" check 'WX false' --trace a
+expect check-trace-constant 2 '' "--trace:1:3: 'true' is a constant; write \"true\" for a proposition of that name" -- \
+  "$bin" check a --trace 'a;true'
 expect check-camel-trace 0 satisfied '' -- "$bin" check 'F isUp' --trace ';isUp'
 expect check-trace-bad-escape 2 '' '--trace:1:3: unknown escape in quoted proposition' -- \
   "$bin" check a --trace '"a\q"'
@@ -138,6 +141,8 @@ expect robustness-bottom 0 '-7' '' -- "$bin" robustness 'X X X a' "$tmp/sig.csv"
 expect robustness-bottom-inf 0 '-inf' '' -- "$bin" robustness 'X X X a' "$tmp/sig.csv" --bottom -inf
 expect robustness-bad-bottom 2 '' "--bottom must be a number, not 'nan'" -- \
   "$bin" robustness 'X X X a' "$tmp/sig.csv" --bottom nan
+printf '"#a"," b",c\n1,2,3\n' >"$tmp/oddsig.csv"
+expect robustness-grad-quoting 0 $'1\n"#a"," b",c\n1,0,0' '' -- "$bin" robustness '"#a"' "$tmp/oddsig.csv" --grad
 expect robustness-grad 0 $'-3\na,b\n0,0\n1,0\n0,0' '' -- "$bin" robustness 'X a' "$tmp/sig.csv" --grad
 expect_match robustness-smooth 0 '^4' -- "$bin" robustness 'F b' "$tmp/sig.csv" --smooth 0.01
 expect robustness-stdin 0 '1' '' -- bash -c "\"$bin\" robustness 'F(a & !b)' - <$tmp/sig.csv"
@@ -188,7 +193,7 @@ done || failures=$((failures + 1))
 expect_match help 0 'check       check a formula' -- "$bin" --help
 expect_match check-help 0 'Exit status: 0 satisfied, 1 violated, 2 error\.' -- "$bin" check --help
 expect unknown-command 2 '' "ltldiff: unknown command 'frob'" -- "$bin" frob
-expect version 0 'ltldiff 0.1.0' '' -- "$bin" --version
+expect version 0 "ltldiff $version" '' -- "$bin" --version
 
 # tensors: a weight file written byte by byte (perl is in every Debian base system).
 header='{"__metadata__":{"widths":"2,1"},"w":{"dtype":"F64","shape":[1,2],"data_offsets":[0,16]}}'

@@ -1,5 +1,6 @@
 #include "ltldiff/diffusion/ltlmag.hpp"
 
+#include <array>
 #include <random>
 
 #include <catch2/catch.hpp>
@@ -172,8 +173,12 @@ TEST_CASE("the sampler rejects inconsistent parts with the reason", "[diffusion]
                     "ltlmag: the batch must have at least one sample");
   CHECK_THROWS_WITH(ok.sample(rng, 1, Eigen::MatrixXd::Zero(3, 1), Eigen::MatrixXd::Zero(1, 2)),
                     "denoiser: embedding rows: expected 4, got 3");
-  CHECK_THROWS_WITH(ok.sample(rng, 1, Eigen::MatrixXd::Zero(4, 0), Eigen::MatrixXd::Zero(1, 2)),
-                    "denoiser: embedding columns (1 or one per sample): expected 1, got 0");
+  CHECK_THROWS_WITH(
+      ok.sample(rng, 1, Eigen::MatrixXd::Zero(4, 0), Eigen::MatrixXd::Zero(1, 2)),
+      "ltlmag: embedding columns (1 for all samples, or 1 per sample): expected 1, got 0");
+  CHECK_THROWS_WITH(
+      ok.sample(rng, 4, Eigen::MatrixXd::Zero(4, 3), Eigen::MatrixXd::Zero(1, 2)),
+      "ltlmag: embedding columns (1 for all samples, or 1 per sample): expected 4, got 3");
 }
 
 namespace {
@@ -225,6 +230,31 @@ TEST_CASE("prepare, step and finish give the bits of sample()", "[diffusion][ltl
     auto u = sampler.prepare(c, 2, m.z, obs);
     CHECK_THROWS_WITH(other.step(u, c),
                       "ltlmag: step(): the state was not prepared by this sampler");
+    // The same plan and shapes over other networks (agents 0 and 1 swapped) are refused too.
+    const ltlmag_sampler<small, 3> swapped({&m.pi[1], &m.pi[0], &m.pi[2]}, &m.g,
+                                           ddim_plan(m.s, 5, 0.5));
+    CHECK_THROWS_WITH(swapped.step(u, c),
+                      "ltlmag: step(): the state was not prepared by this sampler");
+  }
+  SECTION("a run keeps the options it was prepared with") {
+    auto changing = m.sampler({.guidance = {.xi = 0.3}, .clip_sample = 1.5});
+    std::mt19937_64 c(11);
+    auto s = changing.prepare(c, 4, m.z, obs);
+    changing.set_options({.guidance = {.xi = 5}, .clip_sample = 0});
+    while (!s.done()) changing.step(s, c);
+    CHECK(changing.finish(std::move(s)) == x);
+  }
+  SECTION("a wrong number of engines is refused before the step changes anything") {
+    std::vector<std::mt19937_64> two(2), four(4);
+    auto s = sampler.prepare(std::span(four), m.z, obs);
+    const Eigen::MatrixXd before = s.joint();
+    CHECK_THROWS_WITH(sampler.step(s, std::span(two)),
+                      "ltlmag: step: engines (one per sample): expected 4, got 2");
+    CHECK(s.joint() == before);
+    CHECK(s.next_step() == 0);
+    std::array<std::mt19937_64, 4> fixed{};  // a std::array of engines steps like a span
+    sampler.step(s, fixed);
+    CHECK(s.next_step() == 1);
   }
   SECTION("runs in progress do not disturb each other") {
     std::mt19937_64 c(11), d(5);

@@ -122,6 +122,10 @@ TEST_CASE("compact notation errors name line and column", "[ltlf][read_trace]") 
                     "<trace>:1:3: expected ',' or ';', found character 'b'");
   CHECK_THROWS_WITH(parse_trace_string("{a;b"), "<trace>:1:3: expected '}'");
   CHECK_THROWS_WITH(parse_trace_string("a}"), "<trace>:1:2: unmatched '}'");
+  CHECK_THROWS_WITH(parse_trace_string("a;false"),
+                    "<trace>:1:3: 'false' is a constant; write "
+                    "\"false\" for a proposition of that name");
+  CHECK(parse_trace_string("\"true\"").propositions()[0] == "true");
   CHECK_THROWS_WITH(parse_trace_string("\"ab"), "<trace>:1:1: unterminated quoted proposition");
   CHECK_THROWS_WITH(parse_trace_string("a;\nb,%", {"a", "b", "p1"}),
                     "<trace>:2:3: expected a proposition name, found character '%'");

@@ -130,7 +130,7 @@ TEST_CASE("copy may map an atom to any formula of the target store", "[ltlf][tra
   CHECK(to_string(to, g) == "G(x & y -> F b)");
   CHECK_THROWS_WITH((void)copy(from, f, to,
                                [&](const std::string& a) -> formula {
-                                 throw ltldiff::error(std::string("unknown ").append(a));
+                                 throw ltldiff::error::create(std::string("unknown ").append(a));
                                }),
                     "unknown a");
 }

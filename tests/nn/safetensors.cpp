@@ -152,7 +152,8 @@ TEST_CASE("put_vector stores shape [n]; put_matrix stores a vector as [n, 1]",
   CHECK(st.get_matrix<double>("column", 3, 1) == v);
   CHECK(st.get_vector<float>("empty", 0).size() == 0);
   CHECK_THROWS_WITH(st.put_vector("m", Eigen::MatrixXd(2, 3)),
-                    "<memory>: tensor 'm': put_vector needs a vector, got a 2x3 matrix");
+                    "safetensors put_vector 'm': a vector (one row or one column): expected 6×1, "
+                    "got 2×3");
 }
 
 TEST_CASE("float and double tensors and metadata survive bytes and files", "[nn][safetensors]") {

@@ -29,7 +29,7 @@ struct scripted_model {
     }
     if (answers.at(calls) == "THROW") {
       ++calls;
-      throw ltldiff::error("connection refused");
+      throw ltldiff::error::create("connection refused");
     }
     return answers.at(calls++);
   }

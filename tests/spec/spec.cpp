@@ -151,5 +151,5 @@ TEST_CASE("the paper's 11 task files load and match the appendix table", "[spec]
 
 TEST_CASE("a specification file that cannot be opened is an error naming it", "[spec]") {
   CHECK_THROWS_WITH(task_spec::read_file("/nonexistent/x.json"),
-                    "cannot open specification '/nonexistent/x.json'");
+                    "cannot open specification '/nonexistent/x.json': No such file or directory");
 }

@@ -52,7 +52,11 @@ TEST_CASE("the ball predicate is the signed distance to the sphere", "[trajector
   CHECK_THROWS_WITH(ball<double>("far", two_agents, 2, {0.0, 0.0}, 1.0),
                     "predicate 'far': agent 2 of 2");
   CHECK_THROWS_WITH(ball<double>("far", two_agents, 0, {0.0, 0.0}, 1.0, 1),
-                    "predicate 'far': coordinates 1..3 past the state's 2");
+                    "predicate 'far': 2 coordinates from 1 past the state's 2");
+  CHECK_THROWS_WITH(ball<double>("none", two_agents, 0, {}, 1.0),
+                    "predicate 'none': no coordinates (an empty region)");
+  CHECK_THROWS_WITH(ball<double>("wrap", two_agents, 0, {0.0}, 1.0, std::size_t(-1)),
+                    "predicate 'wrap': 1 coordinates from 18446744073709551615 past the state's 2");
 }
 
 TEST_CASE("the box predicate is the signed distance to the box", "[trajectory][predicate]") {

@@ -12,7 +12,7 @@
 namespace ltldiff::tools {
 
 template <class T>
-concept number = std::integral<T> || std::floating_point<T>;
+concept number = (std::integral<T> && !std::same_as<T, bool>) || std::floating_point<T>;
 
 // The widest bounds: every value of T, the infinities included.
 template <number T>

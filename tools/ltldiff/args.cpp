@@ -2,7 +2,6 @@
 
 #include <iostream>
 #include <iterator>
-#include <sstream>
 
 #include "ltldiff/detail/read_file.hpp"
 #include "ltldiff/ltlf/read_trace.hpp"
@@ -25,7 +24,7 @@ bool args::flag(std::string_view name) {
 std::optional<std::string> args::option(std::string_view name) {
   for (auto it = items_.begin(); it != items_.end(); ++it) {
     if (*it != name) continue;
-    if (it + 1 == items_.end()) throw usage_error(std::string(name) + " needs a value");
+    if (it + 1 == items_.end()) throw usage_error::create(std::string(name) + " needs a value");
     std::string value = *(it + 1);
     items_.erase(it, it + 2);
     return value;
@@ -35,9 +34,9 @@ std::optional<std::string> args::option(std::string_view name) {
 
 std::vector<std::string> args::positionals(std::size_t min, std::size_t max) {
   for (const std::string& a : items_)
-    if (a.size() > 1 && a[0] == '-') throw usage_error("unknown option '" + a + "'");
-  if (items_.size() < min) throw usage_error("missing argument");
-  if (items_.size() > max) throw usage_error("unexpected argument '" + items_[max] + "'");
+    if (a.size() > 1 && a[0] == '-') throw usage_error::create("unknown option '" + a + "'");
+  if (items_.size() < min) throw usage_error::create("missing argument");
+  if (items_.size() > max) throw usage_error::create("unexpected argument '" + items_[max] + "'");
   return items_;
 }
 
@@ -53,10 +52,9 @@ std::vector<std::string> split_list(const std::string& text) {
 
 std::string read_input(const std::string& path, std::string_view what) {
   if (path != "-") return ltldiff::detail::read_file(path, what);
-  std::ostringstream ss;
-  ss << std::cin.rdbuf();
-  if (std::cin.bad()) throw error("cannot read standard input");
-  return ss.str();
+  std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+  if (std::cin.bad()) throw error::create("cannot read standard input");
+  return text;
 }
 
 std::string input_name(const std::string& path) {
@@ -74,8 +72,8 @@ formula_input::formula_input(args& a, std::size_t data_count, std::string_view d
   if (data_positionals) {
     data_ = pos.back();
     if (*data_ == "-" && file && *file == "-")
-      throw usage_error("the formula and the " + std::string(data_kind) +
-                        " cannot both come from standard input");
+      throw usage_error::create("the formula and the " + std::string(data_kind) +
+                                " cannot both come from standard input");
   }
   from_file_ = file.has_value();
   formula_ = file ? read_input(*file, "formula file") : pos.front();
@@ -87,8 +85,12 @@ ltlf::trace read_trace(const formula_input& in, const std::vector<std::string>& 
 }
 
 void append_csv_field(std::string& out, std::string_view name) {
-  const bool plain = name.find_first_of(",\"\r\n") == std::string_view::npos &&
-                     (name.empty() || (name.front() != ' ' && name.back() != ' '));
+  // Quoted where the CSV reader would otherwise split, trim or skip it: a comma, a quote or a
+  // line break inside, blanks at either end, or a leading '#' (a comment line).
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  const bool plain =
+      name.find_first_of(",\"\r\n") == std::string_view::npos &&
+      (name.empty() || (!blank(name.front()) && !blank(name.back()) && name.front() != '#'));
   if (plain) {
     out += name;
     return;

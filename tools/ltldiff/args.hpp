@@ -20,6 +20,11 @@ namespace ltldiff::cli {
 // Thrown for a command line that does not fit the command: printed with the usage, exit 2.
 class usage_error : public ltldiff::error {
  public:
+  [[nodiscard]] static usage_error create(const std::string& message) {
+    return usage_error(message);
+  }
+
+ private:
   using ltldiff::error::error;
 };
 
@@ -88,8 +93,8 @@ template <tools::number T>
 T parse_number(std::string_view text, std::string_view option, T min = tools::lowest_number<T>,
                T max = tools::highest_number<T>) {
   if (const std::optional<T> v = tools::parse_number(text, min, max)) return *v;
-  throw usage_error(std::string(option) + " must be " + tools::describe_number(min, max) +
-                    ", not '" + std::string(text) + "'");
+  throw usage_error::create(std::string(option) + " must be " + tools::describe_number(min, max) +
+                            ", not '" + std::string(text) + "'");
 }
 using tools::format_number;
 

@@ -20,8 +20,8 @@ extern const command parse_command, check_command, embed_command, robustness_com
     monitor_command, dfa_command, equiv_command, lint_command, tensors_command, generate_command;
 
 // In the order `ltldiff --help` lists them.
-inline constexpr std::array<const command*, 10> commands = {
-    &parse_command, &check_command, &embed_command, &robustness_command, &monitor_command,
-    &dfa_command,   &equiv_command, &lint_command,  &tensors_command,    &generate_command};
+inline constexpr auto commands = std::to_array<const command*>(
+    {&parse_command, &check_command, &embed_command, &robustness_command, &monitor_command,
+     &dfa_command, &equiv_command, &lint_command, &tensors_command, &generate_command});
 
 }  // namespace ltldiff::cli

@@ -23,7 +23,7 @@ namespace ltldiff::detail {
     std::string m = "cannot ";
     m.append(verb).append(" ").append(what).append(" '").append(name).append("'");
     if (!why.empty()) m.append(": ").append(why);
-    return error(m);
+    return error::create(m);
   };
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw fail("open", "Is a directory");

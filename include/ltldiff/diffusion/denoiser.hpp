@@ -11,9 +11,9 @@
 
 #include <Eigen/Core>
 
-#include "ltldiff/diffusion/detail/network_model.hpp"
 #include "ltldiff/diffusion/detail/training_loop.hpp"
 #include "ltldiff/diffusion/network.hpp"
+#include "ltldiff/diffusion/network_model.hpp"
 #include "ltldiff/diffusion/schedule.hpp"
 #include "ltldiff/diffusion/train_options.hpp"
 #include "ltldiff/error.hpp"
@@ -37,8 +37,8 @@ struct denoiser_config {
 };
 
 template <class Scalar = float>
-class denoiser : public detail::network_model<denoiser_config, Scalar> {
-  using base = detail::network_model<denoiser_config, Scalar>;
+class denoiser : public network_model<denoiser_config, Scalar> {
+  using base = network_model<denoiser_config, Scalar>;
 
  public:
   using base::base;
@@ -100,7 +100,7 @@ train_report train(denoiser<Scalar>& d, const noise_schedule& s,
   const auto n = static_cast<Eigen::Index>(d.config().trajectory_size);
   const auto nc =
       static_cast<Eigen::Index>(d.config().embedding_size + d.config().observation_size);
-  if (M == 0) throw error("denoiser training: the dataset is empty");
+  if (M == 0) throw error::create("denoiser training: the dataset is empty");
   if (data.trajectories.rows() != n)
     throw dimension_error::create("denoiser training", "trajectory rows", n,
                                   data.trajectories.rows());

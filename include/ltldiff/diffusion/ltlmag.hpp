@@ -78,7 +78,7 @@ class ltlmag_sampler {
   [[nodiscard]] std::size_t joint_size() const noexcept { return core_.joint_size(); }
   [[nodiscard]] const reverse_plan& plan() const noexcept { return core_.plan(); }
   [[nodiscard]] const sampler_options& options() const noexcept { return core_.options(); }
-  // For the runs prepared after it; a run in progress reads the options of each step it takes.
+  // For the runs prepared after it; a run in progress keeps the options it was prepared with.
   void set_options(const sampler_options& o) noexcept { core_.set_options(o); }
   [[nodiscard]] method kind() const noexcept {
     const bool c = core_.conditioned();
@@ -110,6 +110,10 @@ class ltlmag_sampler {
   // Reverse step s.next_step(); Engine: one engine or std::span of one per sample.
   template <class Engines>
   void step(state& s, Engines&& engines) const {
+    if constexpr (requires { std::size(engines); })  // one engine per sample
+      if (static_cast<Eigen::Index>(std::size(engines)) != s.batch())
+        throw dimension_error::create("ltlmag: step", "engines (one per sample)", s.batch(),
+                                      std::size(engines));
     core_.denoise(s);
     if (core_.sigma(s) > 0) core_.draw(s, core_.step_noise(s), as_engines(engines));
     core_.add_noise_and_guidance(s);
@@ -162,10 +166,16 @@ class ltlmag_sampler {
   }
 
  private:
+  // A container of engines (std::span, std::vector, std::array) as a dynamic-extent span, which
+  // the draws take; a single engine as itself.
   template <class E>
   [[nodiscard]] static decltype(auto) as_engines(E& e) noexcept {
-    if constexpr (requires { std::span(e); })
-      return std::span(e);
+    if constexpr (requires {
+                    std::data(e);
+                    std::size(e);
+                  })
+      return std::span<std::remove_reference_t<decltype(*std::data(e))>>(std::data(e),
+                                                                         std::size(e));
     else
       return (e);
   }

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "ltldiff/diffusion/network.hpp"
+#include "ltldiff/diffusion/sampler_options.hpp"
 #include "ltldiff/nn/random.hpp"
 
 namespace ltldiff::diffusion {
@@ -20,7 +21,9 @@ class ltlmag_core;
 
 // Invariant: made by a sampler's prepare(); joint() is joint_size × batch and holds the samples
 // after next_step() of the plan's steps (the initial noise τ^K when next_step() is 0). The
-// prepared buffers belong to the sampler that made the state: step it with that sampler only.
+// prepared buffers belong to the networks and plan of the sampler that made the state: a
+// sampler over other networks or another plan refuses it. The run keeps the sampler_options
+// it was prepared with.
 template <class Scalar>
 class ltlmag_state {
  public:
@@ -40,6 +43,10 @@ class ltlmag_state {
  private:
   friend class detail::ltlmag_core<Scalar>;
   std::size_t k_ = 0, steps_ = 0;
+  // What the prepared buffers were made for: the networks and the plan's timesteps.
+  std::vector<const void*> networks_;
+  std::vector<std::size_t> timesteps_;
+  sampler_options options_;
   matrix x_, z_, eps_;
   std::vector<typename conditioned_network<Scalar>::workspace> ws_;
   typename conditioned_network<Scalar>::workspace g_ws_;

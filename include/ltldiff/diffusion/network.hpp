@@ -110,10 +110,10 @@ class conditioned_network {
     const Eigen::Index B = x.cols();
     check_input(x.rows());
     if (ws.time.rows() != net_.weight(0).rows() || ws.condition.rows() != net_.weight(0).rows())
-      throw error("conditioned network: the workspace was not prepared by this network");
+      throw error::create("conditioned network: the workspace was not prepared by this network");
     if (static_cast<Eigen::Index>(k) >= ws.time.cols())
-      throw error("conditioned network: step " + std::to_string(k) + " of " +
-                  std::to_string(ws.time.cols()) + " prepared");
+      throw error::create("conditioned network: step " + std::to_string(k) + " of " +
+                          std::to_string(ws.time.cols()) + " prepared");
     if (ws.condition.cols() != 1 && ws.condition.cols() != B)
       throw dimension_error::create("conditioned network", "samples (as prepared)",
                                     ws.condition.cols(), B);
@@ -132,10 +132,10 @@ class conditioned_network {
  private:
   [[nodiscard]] static network_config checked(network_config c) {
     if (c.input_size == 0 || c.output_size == 0)
-      throw error("conditioned network: input and output sizes must be positive");
+      throw error::create("conditioned network: input and output sizes must be positive");
     if (c.time_size == 0 || c.time_size % 2 != 0)
-      throw error("conditioned network: time embedding size " + std::to_string(c.time_size) +
-                  " is not even and positive");
+      throw error::create("conditioned network: time embedding size " +
+                          std::to_string(c.time_size) + " is not even and positive");
     return c;
   }
   void check_input(Eigen::Index rows) const {

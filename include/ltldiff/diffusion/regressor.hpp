@@ -12,9 +12,9 @@
 
 #include <Eigen/Core>
 
-#include "ltldiff/diffusion/detail/network_model.hpp"
 #include "ltldiff/diffusion/detail/training_loop.hpp"
 #include "ltldiff/diffusion/network.hpp"
+#include "ltldiff/diffusion/network_model.hpp"
 #include "ltldiff/diffusion/satisfaction.hpp"
 #include "ltldiff/diffusion/schedule.hpp"
 #include "ltldiff/diffusion/train_options.hpp"
@@ -40,8 +40,8 @@ struct regressor_config {
 };
 
 template <class Scalar = float>
-class regressor : public detail::network_model<regressor_config, Scalar> {
-  using base = detail::network_model<regressor_config, Scalar>;
+class regressor : public network_model<regressor_config, Scalar> {
+  using base = network_model<regressor_config, Scalar>;
 
  public:
   using base::base;
@@ -71,7 +71,7 @@ Scalar regressor_loss(const Eigen::Ref<const Eigen::Matrix<Scalar, -1, -1>>& out
                       std::span<const Scalar> satisfied, Eigen::Matrix<Scalar, -1, -1>& d,
                       regressor_loss_weights w = {}) {
   const Eigen::Index n = target.rows(), B = target.cols();
-  if (B == 0) throw error("regressor loss: empty batch");
+  if (B == 0) throw error::create("regressor loss: empty batch");
   const bool logit = out.rows() == n + 1;
   if (out.cols() != B || (out.rows() != n && !logit) ||
       (logit && satisfied.size() != static_cast<std::size_t>(B))) {
@@ -121,7 +121,7 @@ class regressor_data {
         z_(std::move(embedding)),
         target_(&target),
         schedule_(&schedule) {
-    if (joints_.cols() == 0) throw error("regressor data: no trajectories");
+    if (joints_.cols() == 0) throw error::create("regressor data: no trajectories");
     if (static_cast<std::size_t>(joints_.rows()) != target.layout().size())
       throw dimension_error::create("regressor data", "trajectory rows (the layout's size)",
                                     target.layout().size(), joints_.rows());
@@ -140,7 +140,7 @@ class regressor_data {
 
   template <class Engine>
   void draw(Engine& engine, Eigen::Index size, batch& b) {
-    if (size <= 0) throw error("regressor data: a batch needs at least one sample");
+    if (size <= 0) throw error::create("regressor data: a batch needs at least one sample");
     const Eigen::Index n = joints_.rows();
     std::uniform_int_distribution<Eigen::Index> pick(0, joints_.cols() - 1);
     std::uniform_int_distribution<std::size_t> step(0, schedule_->steps() - 1);

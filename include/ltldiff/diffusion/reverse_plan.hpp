@@ -71,10 +71,10 @@ enum class spacing : std::uint8_t {
                                             double eta = 0.0, spacing at = spacing::leading) {
   const std::size_t T = s.steps();
   if (count == 0 || count > T)
-    throw error("ddim: " + std::to_string(count) + " steps requested, the schedule has " +
-                std::to_string(T));
+    throw error::create("ddim: " + std::to_string(count) + " steps requested, the schedule has " +
+                        std::to_string(T));
   // η > 1 would need sqrt(1 − ᾱ_prev − σ²) of a negative number.
-  if (!(eta >= 0 && eta <= 1)) throw error("ddim: eta must be in [0, 1]");
+  if (!(eta >= 0 && eta <= 1)) throw error::create("ddim: eta must be in [0, 1]");
   std::vector<std::size_t> ts;
   for (std::size_t k = 0; k < count; ++k)
     ts.push_back(at == spacing::trailing ? ((k + 1) * T + count - 1) / count - 1 : k * T / count);

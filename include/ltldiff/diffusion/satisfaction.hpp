@@ -40,7 +40,7 @@ class satisfaction {
         options_(options) {
     for (const auto& p : predicates_) {
       if (std::find(names_.begin(), names_.end(), p.name) != names_.end())
-        throw error("satisfaction: two predicates are named '" + p.name + "'");
+        throw error::create("satisfaction: two predicates are named '" + p.name + "'");
       names_.push_back(p.name);
     }
   }

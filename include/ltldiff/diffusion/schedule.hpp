@@ -45,12 +45,13 @@ class noise_schedule {
     double prod = 1;
     for (std::size_t t = 0; t < betas.size(); ++t) {
       if (!(betas[t] > 0 && betas[t] < 1))
-        throw error("noise schedule: beta_" + std::to_string(t) + " = " + std::to_string(betas[t]) +
-                    " is not in (0, 1)");
+        throw error::create("noise schedule: beta_" + std::to_string(t) + " = " +
+                            std::to_string(betas[t]) + " is not in (0, 1)");
       prod *= 1 - betas[t];
       // ᾱ must stay a positive number: the samplers divide by sqrt(ᾱ).
       if (!(prod > 1e-300))
-        throw error("noise schedule: alpha_bar underflows to 0 at step " + std::to_string(t));
+        throw error::create("noise schedule: alpha_bar underflows to 0 at step " +
+                            std::to_string(t));
       n.alpha_bar_.push_back(prod);
     }
     n.beta_ = std::move(betas);
@@ -69,7 +70,7 @@ class noise_schedule {
  private:
   noise_schedule() = default;
   static void check_steps(std::size_t steps) {
-    if (steps == 0) throw error("noise schedule: needs at least one step");
+    if (steps == 0) throw error::create("noise schedule: needs at least one step");
   }
   [[nodiscard]] static noise_schedule cosine_power(std::size_t steps, int power, double s,
                                                    double max_beta) {
@@ -102,8 +103,8 @@ void q_sample(const noise_schedule& s, const Eigen::Ref<const Eigen::Matrix<Scal
   for (Eigen::Index j = 0; j < x0.cols(); ++j) {
     const std::size_t tj = t[static_cast<std::size_t>(j)];
     if (tj >= s.steps())
-      throw error("q_sample: step " + std::to_string(tj) + " is past the schedule's " +
-                  std::to_string(s.steps()) + " steps");
+      throw error::create("q_sample: step " + std::to_string(tj) + " is past the schedule's " +
+                          std::to_string(s.steps()) + " steps");
     const double ab = s.alpha_bar(tj);
     xt.col(j) = Scalar(std::sqrt(ab)) * x0.col(j) + Scalar(std::sqrt(1 - ab)) * eps.col(j);
   }

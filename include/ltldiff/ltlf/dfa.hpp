@@ -40,9 +40,10 @@ class alphabet {
   // Names one guard of this alphabet; equal functions are equal guards.
   using guard = std::uint32_t;
 
-  // Throws ltldiff::error for more than 64 atoms.
+  // Throws ltldiff::error for more than 64 atoms, or for empty or duplicate names.
   explicit alphabet(std::vector<std::string> atoms) {
-    if (atoms.size() > 64) throw error("ltlf: a DFA alphabet has at most 64 propositions");
+    if (atoms.size() > 64) throw error::create("ltlf: a DFA alphabet has at most 64 propositions");
+    detail::check_propositions(atoms);
     shared_ = std::make_shared<shared>();
     shared_->atoms = std::move(atoms);
   }
@@ -418,7 +419,7 @@ struct equivalence {
 // breadth-first search of their product.
 [[nodiscard]] inline equivalence compare(const dfa& a, const dfa& b) {
   if (a.alphabet() != b.alphabet())
-    throw error("ltlf: compare() needs automata built over one alphabet and guard manager");
+    throw error::create("ltlf: compare() needs automata built over one alphabet and guard manager");
   detail::bdd_manager* const bdd = &detail::alphabet_access::bdd(a.alphabet());
   std::map<std::pair<std::size_t, std::size_t>,
            std::pair<std::pair<std::size_t, std::size_t>, std::uint64_t>>
@@ -459,7 +460,8 @@ template <class Atom>
   atoms.insert(atoms.end(), more.begin(), more.end());
   std::sort(atoms.begin(), atoms.end());
   atoms.erase(std::unique(atoms.begin(), atoms.end()), atoms.end());
-  detail::check_automaton_depth(f);  // before the alphabet's own check, as to_dfa orders them
+  detail::check_automaton_depth(f);  // both before the alphabet's own check, as to_dfa orders them
+  detail::check_automaton_depth(g);
   const alphabet sigma(std::move(atoms));
   return compare(to_dfa(store, f, sigma), to_dfa(store, g, sigma));
 }

@@ -106,7 +106,7 @@ class node_store {
     const node* cb = access::get(b);
     const key k{kind, atom, ca, cb};
     if (auto it = index_.find(k); it != index_.end()) return access::make(it->second);
-    if (nodes_.size() >= UINT32_MAX) throw error("ltlf formula store is full (2^32 nodes)");
+    if (nodes_.size() >= UINT32_MAX) throw error::create("ltlf formula store is full (2^32 nodes)");
     std::uint32_t depth = 1;
     if (ca) depth = ca->depth + 1;
     if (cb && cb->depth + 1 > depth) depth = cb->depth + 1;
@@ -160,10 +160,10 @@ class basic_formula_store : public detail::node_store {
   // A unary or binary operator applied to operands from this store.
   [[nodiscard]] formula make(op kind, formula a, formula b = {}) {
     const int n = ltlf::arity(kind);
-    if (n == 0) throw error("ltlf: make() builds operators; use atom() or constant()");
+    if (n == 0) throw error::create("ltlf: make() builds operators; use atom() or constant()");
     if (!a || (n == 2) != static_cast<bool>(b))
-      throw error("ltlf: operator '" + std::string(symbol(kind)) + "' takes " + std::to_string(n) +
-                  " operand(s)");
+      throw error::create("ltlf: operator '" + std::string(symbol(kind)) + "' takes " +
+                          std::to_string(n) + " operand(s)");
     return make_node(kind, 0, a, b);
   }
 

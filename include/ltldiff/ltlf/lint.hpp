@@ -72,6 +72,7 @@ namespace detail {
 template <class Atom>
 formula replace_occurrence(basic_formula_store<Atom>& store, formula f, std::size_t& position,
                            std::size_t target, formula by) {
+  if (position > target) return f;  // replaced already: the rest stays (bounded work on DAGs)
   if (position++ == target) return by;
   if (f.arity() == 0) return f;
   const formula a = replace_occurrence(store, f[0], position, target, by);

@@ -121,8 +121,8 @@ template <class Atom>
 [[nodiscard]] std::vector<bool> naive_holds_at_each_step(const basic_formula_store<Atom>& store,
                                                          formula f, const trace& tr) {
   if (f.depth() > naive_max_depth)
-    throw error("naive evaluator: formula depth " + std::to_string(f.depth()) +
-                " exceeds its limit of " + std::to_string(naive_max_depth));
+    throw error::create("naive evaluator: formula depth " + std::to_string(f.depth()) +
+                        " exceeds its limit of " + std::to_string(naive_max_depth));
   return detail::naive_evaluator(tr, detail::atom_columns(store, f, tr.propositions())).sat(f);
 }
 

@@ -27,7 +27,8 @@ enum class op : std::uint8_t {
   equiv,       // a <-> b
 };
 
-inline constexpr int op_count = 15;
+// Keep `equiv` last: the count, and so the table's size, follow from it.
+inline constexpr int op_count = static_cast<int>(op::equiv) + 1;
 
 // What the parser, the printer and the generic code need to know about one operator. Every
 // query below reads this table, so a new operator is one enumerator and one row (and the

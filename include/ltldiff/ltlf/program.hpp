@@ -110,8 +110,10 @@ class binding_cache {
   [[nodiscard]] const std::vector<std::size_t>& columns(
       const program& p, const std::vector<std::string>& propositions) {
     if (!bound_ || propositions != propositions_) {
-      columns_ = p.bind(propositions);
-      propositions_ = propositions;
+      std::vector<std::size_t> columns = p.bind(propositions);
+      std::vector<std::string> names = propositions;
+      columns_.swap(columns);  // nothing below throws
+      propositions_.swap(names);
       bound_ = true;
     }
     return columns_;

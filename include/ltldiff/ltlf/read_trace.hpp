@@ -216,6 +216,10 @@ namespace detail {
       } else if (is_atom_start(text[i])) {
         i = bare_atom_end(text, i);
         name = std::string(text.substr(begin, i - begin));
+        // As in formulas, a bare true or false is a constant, not a name.
+        if (name == "true" || name == "false")
+          fail(begin, "'" + name + "' is a constant; write \"" + name +
+                          "\" for a proposition of that name");
       } else {
         fail(i, "expected a proposition name, found " +
                     describe_byte(static_cast<unsigned char>(text[i])));

@@ -107,7 +107,7 @@ template <class Atom>
   for (formula g : subformulas(out)) has_constant |= g.is(op::true_) || g.is(op::false_);
   if (!has_constant) return out;
   if (!fallback_atom || !fallback_atom.is(op::atom))
-    throw error(
+    throw error::create(
         "ltlf: the formula keeps a constant after simplification and no proposition "
         "was given to spell it with");
   const formula p = fallback_atom;

@@ -234,9 +234,9 @@ class robustness_evaluator {
   const std::vector<std::size_t>& forward(const signal_view<Scalar>& s,
                                           const robustness_options<Scalar>& o) {
     if (s.steps == 0)
-      throw error("robustness: an empty signal has no value (need at least 1 step)");
-    if (!(o.temperature >= 0)) throw error("robustness: the temperature must be ≥ 0");
-    if (!s.names) throw error("robustness: the signal has no proposition names");
+      throw error::create("robustness: an empty signal has no value (need at least 1 step)");
+    if (!(o.temperature >= 0)) throw error::create("robustness: the temperature must be ≥ 0");
+    if (!s.names) throw error::create("robustness: the signal has no proposition names");
     const std::vector<std::size_t>& columns = binding_.columns(program_, *s.names);
     const std::size_t T = s.steps, m = program_.size();
     const detail::soft_ops<Scalar> f{o.temperature};

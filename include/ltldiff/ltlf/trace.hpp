@@ -33,8 +33,8 @@ namespace detail {
 inline void check_propositions(std::span<const std::string> names) {
   std::unordered_set<std::string_view> seen;
   for (const std::string& n : names) {
-    if (n.empty()) throw error("trace: empty proposition name");
-    if (!seen.insert(n).second) throw error("trace: duplicate proposition '" + n + "'");
+    if (n.empty()) throw error::create("trace: empty proposition name");
+    if (!seen.insert(n).second) throw error::create("trace: duplicate proposition '" + n + "'");
   }
 }
 }  // namespace detail
@@ -47,7 +47,8 @@ class trace {
   // has no LTLf verdict) or for empty or duplicate proposition names.
   trace(std::vector<std::string> propositions, std::size_t length)
       : propositions_(std::move(propositions)), length_(length) {
-    if (length_ == 0) throw error("trace: an empty trace has no verdict (need at least 1 step)");
+    if (length_ == 0)
+      throw error::create("trace: an empty trace has no verdict (need at least 1 step)");
     detail::check_propositions(propositions_);
     words_.assign(propositions_.size() * detail::word_count(length_), 0);
   }
@@ -100,8 +101,8 @@ class trace_batch {
     detail::check_propositions(propositions_);
     for (std::size_t i = 0; i < lengths_.size(); ++i)
       if (lengths_[i] == 0)
-        throw error("trace batch: trace " + std::to_string(i) +
-                    " is empty (an empty trace has no verdict)");
+        throw error::create("trace batch: trace " + std::to_string(i) +
+                            " is empty (an empty trace has no verdict)");
     // Longest first, so each group of 64 lanes holds traces of similar length.
     order_.resize(lengths_.size());
     for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
@@ -122,9 +123,9 @@ class trace_batch {
                     lengths_of(traces)) {
     for (std::size_t i = 0; i < traces.size(); ++i) {
       if (traces[i].propositions() != propositions_)
-        throw error("trace batch: trace " + std::to_string(i) + " has propositions " +
-                    ltldiff::detail::join_names(traces[i].propositions()) + ", trace 0 has " +
-                    ltldiff::detail::join_names(propositions_));
+        throw error::create("trace batch: trace " + std::to_string(i) + " has propositions " +
+                            ltldiff::detail::join_names(traces[i].propositions()) +
+                            ", trace 0 has " + ltldiff::detail::join_names(propositions_));
       for (std::size_t p = 0; p < propositions_.size(); ++p)
         for (std::size_t t = 0; t < traces[i].length(); ++t)
           if (traces[i].get(p, t)) set(i, p, t);

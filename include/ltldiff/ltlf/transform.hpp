@@ -141,8 +141,8 @@ template <class Atom>
 [[nodiscard]] formula junction(basic_formula_store<Atom>& store, op kind,
                                std::span<const formula> xs) {
   if (kind != op::and_ && kind != op::or_)
-    throw error("ltlf: junction() builds '&' or '|' chains, not '" + std::string(symbol(kind)) +
-                "'");
+    throw error::create("ltlf: junction() builds '&' or '|' chains, not '" +
+                        std::string(symbol(kind)) + "'");
   if (xs.empty()) return store.constant(kind == op::and_);
   formula r = xs[0];
   for (std::size_t i = 1; i < xs.size(); ++i) r = store.make(kind, r, xs[i]);

@@ -40,8 +40,8 @@ enum class activation : std::uint8_t { identity, relu, silu, mish, tanh };
   for (activation a : {activation::identity, activation::relu, activation::silu, activation::mish,
                        activation::tanh})
     if (to_string(a) == name) return a;
-  throw error("unknown activation '" + std::string(name) +
-              "' (expected identity, relu, silu, mish or tanh)");
+  throw error::create("unknown activation '" + std::string(name) +
+                      "' (expected identity, relu, silu, mish or tanh)");
 }
 
 // h = act(a), in place.

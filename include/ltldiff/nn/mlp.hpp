@@ -82,7 +82,8 @@ class mlp {
   }
   // All parameters zero; for loading weights.
   explicit mlp(mlp_config config) : config_(std::move(config)) {
-    if (config_.widths.size() < 2) throw error("mlp: needs at least input and output widths");
+    if (config_.widths.size() < 2)
+      throw error::create("mlp: needs at least input and output widths");
     for (std::size_t i = 0; i < config_.widths.size(); ++i)
       if (config_.widths[i] == 0)
         throw dimension_error::create("mlp: width " + std::to_string(i) + " is 0", 1, 0);
@@ -203,7 +204,7 @@ class mlp {
     const std::size_t L = blocks_.size();
     if (ws.out.size() != L || ws.out[0].rows() != static_cast<Eigen::Index>(blocks_[0].out) ||
         ws.out[0].cols() == 0)
-      throw error(
+      throw error::create(
           "mlp: the workspace holds no first-layer pre-activation of this network "
           "(call first_preactivation first)");
     const Eigen::Index B = ws.out[0].cols();
@@ -248,7 +249,7 @@ class mlp {
                 matrix* dx = nullptr, matrix* dc = nullptr) const {
     const std::size_t L = blocks_.size();
     if (tape.pre.size() != L || tape.input.rows() != static_cast<Eigen::Index>(input_size()))
-      throw error("mlp backward: the tape was not recorded by this network");
+      throw error::create("mlp backward: the tape was not recorded by this network");
     if (dy.rows() != static_cast<Eigen::Index>(output_size()) || dy.cols() != tape.input.cols())
       throw dimension_error::create("mlp backward", "output gradient",
                                     {output_size(), tape.input.cols()}, {dy.rows(), dy.cols()});
@@ -298,7 +299,8 @@ class mlp {
     return static_cast<Eigen::Index>(field == &block::w ? blocks_[l].in : config_.film_dim);
   }
   [[noreturn]] void bad_layer(std::size_t l) const {
-    throw error("mlp: layer " + std::to_string(l) + " of " + std::to_string(blocks_.size()));
+    throw error::create("mlp: layer " + std::to_string(l) + " of " +
+                        std::to_string(blocks_.size()));
   }
   template <class P>
   [[nodiscard]] auto mat(P* base, std::size_t l, std::size_t block::*field) const {
@@ -326,10 +328,10 @@ class mlp {
   }
   void require_film(bool given) const {
     if (given && config_.film_dim == 0)
-      throw error("mlp: conditioning given to a network without FiLM");
+      throw error::create("mlp: conditioning given to a network without FiLM");
     if (!given && config_.film_dim > 0 && blocks_.size() > 1)
-      throw error("mlp: the network has FiLM; pass its conditioning (" +
-                  std::to_string(config_.film_dim) + " rows)");
+      throw error::create("mlp: the network has FiLM; pass its conditioning (" +
+                          std::to_string(config_.film_dim) + " rows)");
   }
 
   void first_layer(mlp_workspace<Scalar>& ws, const Eigen::Ref<const matrix>& x) const {

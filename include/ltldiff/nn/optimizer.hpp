@@ -80,7 +80,7 @@ class adam {
 template <class Derived>
 typename Derived::Scalar clip_grad_norm(Eigen::MatrixBase<Derived>& grad,
                                         typename Derived::Scalar max_norm) {
-  if (!(max_norm > 0)) throw error("clip_grad_norm: max_norm must be > 0");
+  if (!(max_norm > 0)) throw error::create("clip_grad_norm: max_norm must be > 0");
   const auto n = grad.norm();
   if (n > max_norm) grad *= max_norm / n;
   return n;

@@ -138,9 +138,9 @@ class safetensors {
   template <class Derived>
   void put_vector(std::string name, const Eigen::MatrixBase<Derived>& v) {
     if (v.rows() != 1 && v.cols() != 1)
-      throw format_error::create(source_, name,
-                                 "put_vector needs a vector, got a " + std::to_string(v.rows()) +
-                                     "x" + std::to_string(v.cols()) + " matrix");
+      throw dimension_error::create("safetensors put_vector '" + name + "'",
+                                    "a vector (one row or one column)", {v.size(), 1},
+                                    {v.rows(), v.cols()});
     using scalar = typename Derived::Scalar;
     const Eigen::Matrix<scalar, Eigen::Dynamic, 1> column = v.reshaped();
     put(std::move(name), {static_cast<std::int64_t>(column.size())}, column.data());
@@ -431,20 +431,21 @@ inline void write_safetensors(const std::filesystem::path& file, const safetenso
   const std::string prefix = "cannot write safetensors file '" + file.string() + "': ";
   std::ofstream out(temp, std::ios::binary | std::ios::trunc);
   // Nothing was created when the open fails, so there is nothing to remove.
-  if (!out) throw error(prefix + "cannot create '" + temp.string() + "': " + std::strerror(errno));
+  if (!out)
+    throw error::create(prefix + "cannot create '" + temp.string() + "': " + std::strerror(errno));
   out.write(reinterpret_cast<const char*>(bytes.data()),
             static_cast<std::streamsize>(bytes.size()));
   out.close();
   std::error_code ec;
   if (!out) {
     std::filesystem::remove(temp, ec);
-    throw error(prefix + "error writing '" + temp.string() + "'");
+    throw error::create(prefix + "error writing '" + temp.string() + "'");
   }
   std::filesystem::rename(temp, file, ec);
   if (ec) {
     const std::string why = ec.message();
     std::filesystem::remove(temp, ec);
-    throw error(prefix + "cannot rename '" + temp.string() + "' to it: " + why);
+    throw error::create(prefix + "cannot rename '" + temp.string() + "' to it: " + why);
   }
 }
 

@@ -47,13 +47,14 @@ class chat_model {
  public:
   explicit chat_model(chat_endpoint endpoint) : e_(std::move(endpoint)) {
     if (e_.base_url.empty())
-      throw error("chat model: no base URL (set --endpoint or LTLDIFF_LLM_BASE_URL)");
+      throw error::create("chat model: no base URL (set --endpoint or LTLDIFF_LLM_BASE_URL)");
     if (e_.model.empty())
-      throw error("chat model: no model name (set --model or LTLDIFF_LLM_MODEL)");
+      throw error::create("chat model: no model name (set --model or LTLDIFF_LLM_MODEL)");
     const std::size_t scheme = e_.base_url.find("://");
     if (scheme == std::string::npos || (e_.base_url.compare(0, scheme, "http") != 0 &&
                                         e_.base_url.compare(0, scheme, "https") != 0))
-      throw error("chat model: base URL '" + e_.base_url + "' must start with http:// or https://");
+      throw error::create("chat model: base URL '" + e_.base_url +
+                          "' must start with http:// or https://");
     const std::size_t path = e_.base_url.find('/', scheme + 3);
     host_ = e_.base_url.substr(0, path);
     std::string prefix = path == std::string::npos ? "" : e_.base_url.substr(path);
@@ -99,8 +100,8 @@ class chat_model {
       if (res->status != 429 && res->status < 500) break;  // the request itself is wrong
     }
     const int made = std::min(attempt, e_.attempts);
-    throw error("chat model: " + url + ": " + last + " (after " + std::to_string(made) +
-                " attempt" + (made > 1 ? "s" : "") + ")");
+    throw error::create("chat model: " + url + ": " + last + " (after " + std::to_string(made) +
+                        " attempt" + (made > 1 ? "s" : "") + ")");
   }
 
  private:
@@ -109,7 +110,8 @@ class chat_model {
     try {
       j = nlohmann::json::parse(reply);
     } catch (const nlohmann::json::exception& e) {
-      throw error("chat model: malformed reply from " + url + ": not JSON (" + e.what() + ")");
+      throw error::create("chat model: malformed reply from " + url + ": not JSON (" + e.what() +
+                          ")");
     }
     const nlohmann::json* c = nullptr;
     if (j.is_object() && j.contains("choices") && j["choices"].is_array() &&
@@ -118,8 +120,8 @@ class chat_model {
         j["choices"][0]["message"].contains("content"))
       c = &j["choices"][0]["message"]["content"];
     if (!c || !c->is_string())
-      throw error("chat model: malformed reply from " + url +
-                  ": no string at choices[0].message.content");
+      throw error::create("chat model: malformed reply from " + url +
+                          ": no string at choices[0].message.content");
     return c->get<std::string>();
   }
 

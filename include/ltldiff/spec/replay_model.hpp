@@ -36,10 +36,10 @@ class replay_model {
       try {
         j = nlohmann::json::parse(line);
       } catch (const nlohmann::json::exception& e) {
-        throw error(where(no) + "not JSON (" + e.what() + ")");
+        throw error::create(where(no) + "not JSON (" + e.what() + ")");
       }
       if (!j.is_object() || !j.contains("answer") || !j["answer"].is_string())
-        throw error(where(no) + "expected an object with a string \"answer\"");
+        throw error::create(where(no) + "expected an object with a string \"answer\"");
       record r{no, j["answer"].get<std::string>(), {}, false};
       if (j.contains("user") && j["user"].is_string())
         r.user = j["user"].get<std::string>(), r.has_user = true;
@@ -49,12 +49,12 @@ class replay_model {
 
   std::string operator()(std::string_view /*system*/, std::string_view user) {
     if (next_ >= records_.size())
-      throw error("replay file '" + path_ + "' has no answer left for call " +
-                  std::to_string(next_ + 1) + " (it holds " + std::to_string(records_.size()) +
-                  ")");
+      throw error::create("replay file '" + path_ + "' has no answer left for call " +
+                          std::to_string(next_ + 1) + " (it holds " +
+                          std::to_string(records_.size()) + ")");
     const record& r = records_[next_++];
     if (r.has_user && r.user != user)
-      throw error(where(r.line) + "recorded for a different prompt than this call's");
+      throw error::create(where(r.line) + "recorded for a different prompt than this call's");
     return r.answer;
   }
 
@@ -80,7 +80,7 @@ class recording_model {
  public:
   recording_model(Model inner, const std::string& path)
       : inner_(std::move(inner)), out_(path, std::ios::app) {
-    if (!out_) throw error("cannot write replay file '" + path + "'");
+    if (!out_) throw error::create("cannot write replay file '" + path + "'");
   }
   std::string operator()(std::string_view system, std::string_view user) {
     std::string answer = inner_(system, user);

@@ -3,8 +3,6 @@
 #pragma once
 
 #include <cstddef>
-#include <fstream>
-#include <iterator>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ltldiff/detail/join_names.hpp"
+#include "ltldiff/detail/read_file.hpp"
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/embedding.hpp"
 #include "ltldiff/ltlf/formula.hpp"
@@ -63,10 +62,7 @@ class task_spec {
                                        spec_options options = {});
   // Reads and validates a file; errors name the file.
   [[nodiscard]] static task_spec read_file(const std::string& path, spec_options options = {}) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw error("cannot open specification '" + path + "'");
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return parse(text, path, options);
+    return parse(ltldiff::detail::read_file(path, "specification"), path, options);
   }
 
   [[nodiscard]] const std::string& task() const noexcept { return task_; }

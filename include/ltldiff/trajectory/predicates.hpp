@@ -31,13 +31,17 @@ namespace detail {
 inline void check_region(const joint_layout& l, std::size_t agent, std::size_t first, std::size_t k,
                          const std::string& name) {
   if (agent >= l.agents)
-    throw error("predicate '" + name + "': agent " + std::to_string(agent) + " of " +
-                std::to_string(l.agents));
-  if (k == 0 || first + k > l.dim)
-    throw dimension_error::create("predicate '" + name + "': coordinates " + std::to_string(first) +
-                                      ".." + std::to_string(first + k) + " past the state's " +
-                                      std::to_string(l.dim),
-                                  first + k, l.dim);
+    throw error::create("predicate '" + name + "': agent " + std::to_string(agent) + " of " +
+                        std::to_string(l.agents));
+  if (k == 0)
+    throw dimension_error::create("predicate '" + name + "': no coordinates (an empty region)", 1,
+                                  0);
+  const std::size_t room = first > l.dim ? 0 : l.dim - first;  // never first + k: it may wrap
+  if (k > room)
+    throw dimension_error::create("predicate '" + name + "': " + std::to_string(k) +
+                                      " coordinates from " + std::to_string(first) +
+                                      " past the state's " + std::to_string(l.dim),
+                                  k, room);
 }
 
 // The joint trajectory a predicate is given must have the layout it was made for.
@@ -89,7 +93,7 @@ template <class Scalar>
                                   lo.size(), hi.size());
   for (std::size_t i = 0; i < lo.size(); ++i)
     if (!(lo[i] < hi[i]))
-      throw error("predicate '" + name + "': empty box in coordinate " + std::to_string(i));
+      throw error::create("predicate '" + name + "': empty box in coordinate " + std::to_string(i));
   detail::check_region(l, agent, first, lo.size(), name);
   return {name, [=](std::span<const Scalar> x, std::size_t h, Scalar seed, Scalar* grad) {
             detail::check_joint(l, x.size(), h, name);

@@ -12,12 +12,13 @@ int run(args& a) {
   const auto props_text = a.option("--props");
   const auto dim_text = a.option("--dim");
   const std::string format = a.option("--format").value_or("csv");
-  const formula_input in(a);
-  if (!props_text) throw usage_error("missing --props (the task's propositions, comma-separated)");
+  if (!props_text)
+    throw usage_error::create("missing --props (the task's propositions, comma-separated)");
   if (format != "csv" && format != "json")
-    throw usage_error("--format must be csv or json, not '" + format + "'");
+    throw usage_error::create("--format must be csv or json, not '" + format + "'");
   const std::size_t dim =
       dim_text ? parse_number<std::size_t>(*dim_text, "--dim", 1) : ltlf::paper_embedding_dim;
+  const formula_input in(a);  // reads the formula (maybe standard input): after the checks
   const std::vector<std::string> props = split_list(*props_text);
   ltlf::formula_store store;
   const std::vector<float> z =

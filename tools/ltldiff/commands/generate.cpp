@@ -19,7 +19,8 @@ using model_fn = std::function<std::string(std::string_view, std::string_view)>;
 model_fn make_model(const std::optional<std::string>& replay, const std::optional<std::string>& url,
                     const std::optional<std::string>& model_name) {
   if (replay) {
-    if (url || model_name) throw usage_error("--replay and --endpoint/--model exclude each other");
+    if (url || model_name)
+      throw usage_error::create("--replay and --endpoint/--model exclude each other");
     auto m = std::make_shared<spec::replay_model>(*replay);
     return [m](std::string_view s, std::string_view u) { return (*m)(s, u); };
   }
@@ -28,11 +29,11 @@ model_fn make_model(const std::optional<std::string>& replay, const std::optiona
   if (url) e.base_url = *url;
   if (model_name) e.model = *model_name;
   if (e.base_url.empty())
-    throw usage_error("give --replay FILE, or --endpoint URL (or LTLDIFF_LLM_BASE_URL)");
+    throw usage_error::create("give --replay FILE, or --endpoint URL (or LTLDIFF_LLM_BASE_URL)");
   auto m = std::make_shared<spec::chat_model>(e);
   return [m](std::string_view s, std::string_view u) { return (*m)(s, u); };
 #else
-  throw error(
+  throw error::create(
       "this ltldiff was built without HTTP support (install libcpp-httplib-dev and "
       "reconfigure); use --replay FILE");
 #endif
@@ -51,7 +52,7 @@ int run(args& a) {
   const auto out = a.option("--out");
   const auto k_text = a.option("-k");
   (void)a.positionals(0, 0);
-  if (!task_file) throw usage_error("missing --task-file FILE");
+  if (!task_file) throw usage_error::create("missing --task-file FILE");
   spec::generate_options o;
   if (k_text) o.k = parse_number<std::size_t>(*k_text, "-k", 1, 100);
   const std::string description = read_input(*task_file, "task file");
@@ -76,7 +77,7 @@ int run(args& a) {
   const std::string json = r.spec->to_json() + "\n";
   if (out) {
     std::ofstream f(*out, std::ios::binary);
-    if (!(f << json)) throw error("cannot write '" + *out + "'");
+    if (!(f << json)) throw error::create("cannot write '" + *out + "'");
     std::cerr << "wrote " << *out << '\n';
   } else {
     std::cout << json;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -32,11 +33,17 @@ class ltlmag_core {
 
   ltlmag_core(std::vector<const denoiser<Scalar>*> pi, const regressor<Scalar>* g,
               reverse_plan plan, sampler_options options, std::size_t size)
-      : pi_(std::move(pi)), g_(g), plan_(std::move(plan)), options_(options), size_(size) {
-    if (pi_.empty()) throw error("ltlmag: no agents");
-    if (plan_.size() == 0) throw error("ltlmag: the reverse plan has no steps");
+      : pi_(std::move(pi)),
+        g_(g),
+        plan_(std::move(plan)),
+        timesteps_(plan_.timesteps()),
+        options_(options),
+        size_(size) {
+    if (pi_.empty()) throw error::create("ltlmag: no agents");
+    if (plan_.size() == 0) throw error::create("ltlmag: the reverse plan has no steps");
     for (std::size_t n = 0; n < pi_.size(); ++n) {
-      if (pi_[n] == nullptr) throw error("ltlmag: agent " + std::to_string(n) + " has no policy");
+      if (pi_[n] == nullptr)
+        throw error::create("ltlmag: agent " + std::to_string(n) + " has no policy");
       if (pi_[n]->config().trajectory_size != size_)
         throw dimension_error::create(
             "ltlmag", "agent " + std::to_string(n) + "'s policy's trajectory size (the type's)",
@@ -44,9 +51,10 @@ class ltlmag_core {
       if (pi_[n]->conditioned() != pi_[0]->conditioned() ||
           pi_[n]->config().embedding_size != pi_[0]->config().embedding_size ||
           pi_[n]->config().observation_size != pi_[0]->config().observation_size)
-        throw error(std::string("ltlmag: agents 0 and ")
-                        .append(std::to_string(n))
-                        .append(" disagree on their conditioning (embedding or observation size)"));
+        throw error::create(
+            std::string("ltlmag: agents 0 and ")
+                .append(std::to_string(n))
+                .append(" disagree on their conditioning (embedding or observation size)"));
     }
     if (g_ != nullptr && g_->config().joint_size != joint_size())
       throw dimension_error::create("ltlmag",
@@ -70,8 +78,8 @@ class ltlmag_core {
   //                observations; for A = 1 it is the previous case).
   [[nodiscard]] state prepare(Eigen::Index batch, const Eigen::Ref<const matrix>& z,
                               const Eigen::Ref<const matrix>& obs) const {
-    if (batch <= 0) throw error("ltlmag: the batch must have at least one sample");
-    const std::vector<std::size_t> steps = plan_.timesteps();
+    if (batch <= 0) throw error::create("ltlmag: the batch must have at least one sample");
+    const std::vector<std::size_t>& steps = timesteps_;
     const auto o = static_cast<Eigen::Index>(pi_[0]->config().observation_size);
     const auto A = static_cast<Eigen::Index>(pi_.size());
     const bool joint_form = obs.rows() == A * o && (obs.cols() == 1 || obs.cols() == batch);
@@ -82,8 +90,15 @@ class ltlmag_core {
           "observations (agents·observation_size × batch, or × 1 for all samples; or "
           "observation_size × agents)",
           {A * o, batch}, {obs.rows(), obs.cols()});
+    // z is read by conditioned policies and by the regressor: one column, or one per sample.
+    if ((conditioned() || guided()) && z.cols() != 1 && z.cols() != batch)
+      throw dimension_error::create(
+          "ltlmag", "embedding columns (1 for all samples, or 1 per sample)", batch, z.cols());
     state s;
     s.steps_ = plan_.size();
+    s.networks_ = networks();
+    s.timesteps_ = steps;
+    s.options_ = options_;
     s.ws_.resize(pi_.size());
     const matrix none(0, 1);
     for (std::size_t n = 0; n < pi_.size(); ++n) {
@@ -109,17 +124,21 @@ class ltlmag_core {
     for (std::size_t n = 0; n < pi_.size(); ++n) {
       auto xn = s.x_.middleRows(static_cast<Eigen::Index>(n) * size, size);
       const matrix& raw = pi_[n]->network().forward_prepared(s.ws_[n], xn, s.k_);
-      const matrix& eps = options_.clip_sample > 0 ? clipped(s, r, xn, raw) : raw;
+      const matrix& eps = s.options_.clip_sample > 0 ? clipped(s, r, xn, raw) : raw;
       xn = Scalar(r.c_x) * xn + Scalar(r.c_eps) * eps;
     }
   }
-  [[nodiscard]] double sigma(const state& s) const noexcept { return plan_.steps[s.k_].sigma; }
+  // The noise scale of the step under way (after denoise(), which checked the state).
+  [[nodiscard]] double sigma(const state& s) const noexcept {
+    assert(s.k_ < plan_.size());
+    return plan_.steps[s.k_].sigma;
+  }
   // The step's noise, already drawn into s.z_, then the guidance; the step is done.
   void add_noise_and_guidance(state& s) const {
     const reverse_step& r = plan_.steps[s.k_];
     if (r.sigma > 0) s.x_ += Scalar(r.sigma) * s.z_;
     if (s.g_out_ != nullptr)
-      s.x_ += Scalar(options_.guidance.at(s.k_, plan_.size())) * s.g_out_->topRows(s.x_.rows());
+      s.x_ += Scalar(s.options_.guidance.at(s.k_, plan_.size())) * s.g_out_->topRows(s.x_.rows());
     s.g_out_ = nullptr;
     ++s.k_;
   }
@@ -148,26 +167,31 @@ class ltlmag_core {
 
   [[nodiscard]] matrix finish(state&& s) const {
     if (!s.done())
-      throw error("ltlmag: finish() after " + std::to_string(s.k_) + " of " +
-                  std::to_string(s.steps_) + " steps");
+      throw error::create("ltlmag: finish() after " + std::to_string(s.k_) + " of " +
+                          std::to_string(s.steps_) + " steps");
     return std::move(s.x_);
   }
 
  private:
+  // The policies, then the regressor (or null): what a state's buffers were prepared for.
+  [[nodiscard]] std::vector<const void*> networks() const {
+    std::vector<const void*> n(pi_.begin(), pi_.end());
+    n.push_back(g_);
+    return n;
+  }
   void check_running(const state& s, const char* what) const {
-    if (s.steps_ != plan_.size() || s.ws_.size() != pi_.size() ||
-        s.x_.rows() != static_cast<Eigen::Index>(joint_size()))
-      throw error(std::string("ltlmag: ") + what +
-                  "(): the state was not prepared by this sampler");
+    if (s.networks_ != networks() || s.timesteps_ != timesteps_)
+      throw error::create(std::string("ltlmag: ") + what +
+                          "(): the state was not prepared by this sampler");
     if (s.done())
-      throw error(std::string("ltlmag: ") + what + "(): all " + std::to_string(s.steps_) +
-                  " steps are done");
+      throw error::create(std::string("ltlmag: ") + what + "(): all " + std::to_string(s.steps_) +
+                          " steps are done");
   }
   // eps ← the noise that makes x̂₀ = clamp((x − sqrt(1 − ᾱ) ε̂) / sqrt(ᾱ), ±clip).
   template <class X>
   const matrix& clipped(state& s, const reverse_step& r, const X& x, const matrix& eps) const {
     const auto a = Scalar(std::sqrt(r.alpha_bar)), b = Scalar(std::sqrt(1 - r.alpha_bar));
-    const auto c = Scalar(options_.clip_sample);
+    const auto c = Scalar(s.options_.clip_sample);
     s.eps_ = (x.array() - a * ((x.array() - b * eps.array()) / a).min(c).max(-c)) / b;
     return s.eps_;
   }
@@ -175,6 +199,7 @@ class ltlmag_core {
   std::vector<const denoiser<Scalar>*> pi_;
   const regressor<Scalar>* g_;
   reverse_plan plan_;
+  std::vector<std::size_t> timesteps_;  // plan_.timesteps(), what states are prepared for
   sampler_options options_;
   std::size_t size_;
 };

@@ -22,9 +22,9 @@ inline constexpr std::uint32_t automaton_max_depth = 1000;
 
 inline void check_automaton_depth(formula f) {
   if (f.depth() > automaton_max_depth)
-    throw error("ltlf: formula depth " + std::to_string(f.depth()) +
-                " exceeds the automaton construction's limit of " +
-                std::to_string(automaton_max_depth));
+    throw error::create("ltlf: formula depth " + std::to_string(f.depth()) +
+                        " exceeds the automaton construction's limit of " +
+                        std::to_string(automaton_max_depth));
 }
 
 // The BDD variable of each of the store's atoms: its position in `atoms`, or -1.
@@ -177,7 +177,7 @@ class progression {
       case op::equiv:
         break;
     }
-    throw error("ltlf: progression needs negation normal form");
+    throw error::create("ltlf: progression needs negation normal form");
   }
   bool last(formula f, std::uint64_t letter) {
     switch (f.kind()) {
@@ -209,7 +209,7 @@ class progression {
       case op::equiv:
         break;
     }
-    throw error("ltlf: progression needs negation normal form");
+    throw error::create("ltlf: progression needs negation normal form");
   }
 
   // All letters at once: a partition of the alphabet into guards, each with the formula the
@@ -271,7 +271,7 @@ class progression {
       }
       case op::implies:
       case op::equiv:
-        throw error("ltlf: progression needs negation normal form");
+        throw error::create("ltlf: progression needs negation normal form");
     }
     return branch_memo_.emplace(f.id(), std::move(r)).first->second;
   }
@@ -282,7 +282,8 @@ class progression {
  private:
   [[nodiscard]] std::uint32_t var_of(formula atom) const {
     const int v = vars_.at(atom.atom_index());
-    if (v < 0) throw error("ltlf: atom '" + s_.atom_name(atom) + "' is not in the alphabet");
+    if (v < 0)
+      throw error::create("ltlf: atom '" + s_.atom_name(atom) + "' is not in the alphabet");
     return static_cast<std::uint32_t>(v);
   }
   [[nodiscard]] bool holds_atom(formula atom, std::uint64_t letter) const {

@@ -1,12 +1,12 @@
-// ltldiff/diffusion/detail/network_model.hpp — what π_θ and g_φ share: a configuration and the
-// conditioned network it describes.
+// ltldiff/diffusion/network_model.hpp — what π_θ and g_φ share, the public base of denoiser and
+// regressor: a configuration and the conditioned network it describes.
 #pragma once
 
 #include <utility>
 
 #include "ltldiff/diffusion/network.hpp"
 
-namespace ltldiff::diffusion::detail {
+namespace ltldiff::diffusion {
 
 // Invariant: network() was built from config().network().
 template <class Config, class Scalar>
@@ -28,4 +28,4 @@ class network_model {
   conditioned_network<Scalar> net_;
 };
 
-}  // namespace ltldiff::diffusion::detail
+}  // namespace ltldiff::diffusion
