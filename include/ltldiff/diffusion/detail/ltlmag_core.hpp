@@ -179,8 +179,15 @@ class ltlmag_core {
     n.push_back(g_);
     return n;
   }
+  // Called every step: compares in place, without building networks() (no allocation).
+  [[nodiscard]] bool made_state(const state& s) const noexcept {
+    if (s.networks_.size() != pi_.size() + 1 || s.networks_.back() != g_) return false;
+    for (std::size_t n = 0; n < pi_.size(); ++n)
+      if (s.networks_[n] != pi_[n]) return false;
+    return s.timesteps_ == timesteps_;
+  }
   void check_running(const state& s, const char* what) const {
-    if (s.networks_ != networks() || s.timesteps_ != timesteps_)
+    if (!made_state(s))
       throw error::create(std::string("ltlmag: ") + what +
                           "(): the state was not prepared by this sampler");
     if (s.done())
