@@ -26,6 +26,7 @@ include(GNUInstallDirs)
 #   ltldiff::nn          the MLP, optimisers, safetensors     Eigen
 #   ltldiff::trajectory  trajectory traits and predicates     ltlf + Eigen
 #   ltldiff::diffusion   schedules, denoiser, regressor, LTLMAG   nn + trajectory
+#   ltldiff::arm         arm kinematics (modified DH, Panda, IK)  Eigen
 #   ltldiff::http        the chat-model backend of spec       spec + cpp-httplib
 #   ltldiff::ltldiff     every component that could be built
 # A component whose dependency is missing is left out (with a message), so a project that
@@ -61,6 +62,8 @@ if(TARGET Eigen3::Eigen)
   ltldiff_component(nn Eigen3::Eigen)
   ltldiff_component(trajectory ltldiff_ltlf Eigen3::Eigen)
   ltldiff_component(diffusion ltldiff_nn ltldiff_trajectory)
+  # Kinematics only need Eigen; FCL and libccd join this component with collision (issue 10).
+  ltldiff_component(arm Eigen3::Eigen)
 endif()
 
 # ltldiff::http — the OpenAI-compatible chat model backend (spec/chat_model.hpp), over Debian's

@@ -34,6 +34,8 @@ ltldiff_add_tests(trajectory_tests trajectory trajectory/instantiations.cpp traj
 ltldiff_add_tests(diffusion_tests diffusion diffusion/instantiations.cpp diffusion/schedule.cpp
   diffusion/reverse_plan.cpp diffusion/network.cpp diffusion/satisfaction.cpp
   diffusion/regressor.cpp diffusion/denoiser.cpp diffusion/ltlmag.cpp diffusion/io.cpp)
+ltldiff_add_tests(arm_tests arm arm/instantiations.cpp arm/frame.cpp arm/chain.cpp
+  arm/kinematics.cpp arm/panda.cpp arm/ik.cpp)
 
 add_subdirectory(cli)
 

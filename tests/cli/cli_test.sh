@@ -205,6 +205,40 @@ expect tensors-truncated 2 '' "cut.safetensors: byte 0: truncated: header says 8
   "$bin" tensors "$tmp/cut.safetensors"
 expect tensors-missing 2 '' "$tmp/none.safetensors" -- "$bin" tensors "$tmp/none.safetensors"
 
+# arm: the Panda's kinematics. Rest pose known answer (robofactory-tasks.md §1), to 3 decimals.
+rest='0 0.39269908169872414 0 -1.9634954084936207 0 2.356194490192345 0.7853981633974483'
+# Each number to 3 decimals, "-0.000" (a rounding residue's sign) written as 0.000.
+round3='{for (i = 1; i <= NF; i++) {v = sprintf("%.3f", $i); if (v == "-0.000") v = "0.000"; printf "%s%s", (i > 1 ? " " : ""), v}; print ""}'
+# ltldiff's own status is checked first (expect_match keeps its output in $tmp/out); the
+# numbers are then read from the saved output.
+echo "$rest" >"$tmp/rest.txt"
+expect_match arm-fk-rest 0 '^([^ ]+ ){13}[^ ]+$' -- "$bin" arm fk "$tmp/rest.txt"
+expect arm-fk-rest-value 0 '0.615 0.000 0.170 0.000 1.000 0.000 0.000 0.615 0.000 0.273 0.000 0.924 -0.383 0.000' '' -- \
+  awk "$round3" "$tmp/out"
+cut -d' ' -f1-7 "$tmp/out" >"$tmp/pose.txt"
+printf '# rest pose, CSV\n\n%s\n' "${rest// /, }" >"$tmp/rest.csv"
+expect_match arm-fk-jacobian-count 0 '^([^ ]+ ){55}[^ ]+$' -- "$bin" arm fk --jacobian "$tmp/rest.csv"
+# ik of the rest TCP pose, then fk of the answer: the same position to 1e-4 m and the same
+# rotation (|q·q'| ≈ 1: at rest qw ≈ 0, so the sign of q may differ).
+expect_match arm-ik-rest 0 '^([^ ]+ ){6}[^ ]+$' -- "$bin" arm ik "$tmp/pose.txt"
+cp "$tmp/out" "$tmp/ik.txt"
+expect_match arm-fk-of-ik 0 '.' -- "$bin" arm fk "$tmp/ik.txt"
+cut -d' ' -f1-7 "$tmp/out" | paste -d' ' - "$tmp/pose.txt" >"$tmp/both.txt"
+same_pose='{d = 0; for (i = 1; i <= 3; i++) if ($i - $(i + 7) > 1e-4 || $(i + 7) - $i > 1e-4) d = 1; dot = 0; for (i = 4; i <= 7; i++) dot += $i * $(i + 7); if (dot < 0) dot = -dot; print (d || dot < 1 - 1e-8) ? "differ: " $0 : "ok"}'
+expect arm-ik-round-trip 0 'ok' '' -- awk "$same_pose" "$tmp/both.txt"
+expect arm-ik-unreachable 1 'nan nan nan nan nan nan nan' '<stdin>:2: no solution within the joint limits' -- \
+  bash -c "printf '# 2 m away\n2 0 0.5 0 1 0 0\n' | \"$bin\" arm ik"
+expect arm-bad-count 2 '' 'ltldiff arm: <stdin>:2: expected 7 joint values, got 6' -- \
+  bash -c "printf '%s\n1 2 3 4 5 6\n' '$rest' | \"$bin\" arm fk"
+expect arm-bad-number 2 '' "ltldiff arm: <stdin>:1: field 3 is not a finite number: 'x'" -- \
+  bash -c "echo '1 2 x 4 5 6 7' | \"$bin\" arm fk"
+expect arm-nan 2 '' "ltldiff arm: <stdin>:1: field 7 is not a finite number: 'nan'" -- \
+  bash -c "echo '0.5 0 0.3 0 1 0 nan' | \"$bin\" arm ik"
+expect arm-zero-quaternion 2 '' 'ltldiff arm: <stdin>:1: quaternion of zero norm has no rotation' -- \
+  bash -c "echo '0.5 0 0.3 0 0 0 0' | \"$bin\" arm ik"
+expect arm-missing-file 2 '' "cannot open joint file '$tmp/none.txt'" -- "$bin" arm fk "$tmp/none.txt"
+expect arm-unknown-sub 2 '' "unknown sub-command 'fx' (fk or ik)" -- "$bin" arm fx
+
 if ((failures)); then
   echo "$failures CLI check(s) failed"
   exit 1
