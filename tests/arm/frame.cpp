@@ -45,6 +45,24 @@ TEST_CASE("quaternions are wxyz with w >= 0 and round-trip the rotation", "[arm]
                     "ltldiff::arm::from_wxyz: quaternion is not finite");
 }
 
+TEST_CASE("a half turn has one quaternion whatever the rounding", "[arm][frame]") {
+  // w = 0 up to rounding; the largest of x, y, z is made positive, from either sign of w.
+  const matrix3 rx = frame<>::rotation_x(std::numbers::pi).rotation;
+  CHECK(to_wxyz(rx) == Eigen::Vector4d(0, 1, 0, 0));
+  for (const double residue : {1e-17, -1e-17}) {
+    const Eigen::Vector4d q = to_wxyz(from_wxyz(residue, -1.0, 0.0, 0.0));
+    CHECK(q == Eigen::Vector4d(0, 1, 0, 0));
+  }
+  // The rest pose's flange: a half turn about x composed with π/4 about z.
+  const matrix3 flange = rx * frame<>::rotation_z(std::numbers::pi / 4).rotation;
+  const Eigen::Vector4d q = to_wxyz(flange);
+  CHECK(q[0] == 0);
+  CHECK(q[1] > 0);
+  CHECK(q[1] == Approx(std::cos(std::numbers::pi / 8)));
+  CHECK(q[2] == Approx(-std::sin(std::numbers::pi / 8)));
+  CHECK((from_wxyz(q[0], q[1], q[2], q[3]) - flange).norm() < 1e-15);
+}
+
 TEST_CASE("the rotation error is the rotation vector from current to target", "[arm][frame]") {
   const unsigned seed = GENERATE(1u, 2u, 3u);
   INFO("seed " << seed);
@@ -60,6 +78,13 @@ TEST_CASE("the rotation error is the rotation vector from current to target", "[
       INFO("angle " << angle);
       CHECK((rotation_error(target, current) - w).norm() < 1e-7);
     }
+  }
+  SECTION("exactly a half turn: the axis up to sign, the angle pi") {
+    const vector3 axis = vector3(u(rng), u(rng), u(rng)).normalized();
+    const matrix3 target = exp_so3(std::numbers::pi * axis) * current;
+    const vector3 e = rotation_error(target, current);
+    CHECK(e.norm() == Approx(std::numbers::pi));
+    CHECK(std::abs(e.normalized().dot(axis)) == Approx(1.0));
   }
   SECTION("in float, to float precision") {
     const vector3 w(0.2, -0.1, 0.05);

@@ -48,6 +48,20 @@ TEST_CASE("IK round trips from random configurations converge within the limits"
   CHECK(within == converged);
 }
 
+TEST_CASE("IK reaches the pose of a configuration at a joint limit, and stays within them",
+          "[arm][ik]") {
+  // The elbow (joint 4) at its upper limit −0.0698, the arm nearly straight: on the way the
+  // elbow is pushed against its limit and locked there while the other joints take the error.
+  const ik_solver<double, 7> solver(panda());
+  Eigen::Matrix<double, 7, 1> q = panda_rest_pose();
+  q[3] = solver.chain().upper()[3];
+  const frame<> target = tcp_pose(solver.chain(), q);
+  std::mt19937_64 restarts(4);
+  const ik_result<double, 7> r = solver.solve(target, panda_rest_pose(), restarts);
+  REQUIRE(r.converged);
+  CHECK(solver.chain().within_limits(r.q));
+}
+
 TEST_CASE("IK reports failure for an unreachable target", "[arm][ik]") {
   const ik_solver<double, 7> solver(panda());
   std::mt19937_64 restarts(1);
@@ -73,18 +87,38 @@ TEST_CASE("IK at the current pose takes no step, and stays near its posture", "[
   const ik_result<double, 7> r = solver.solve(moved, panda_rest_pose());
   REQUIRE(r.converged);
   CHECK((r.q - panda_rest_pose()).cwiseAbs().maxCoeff() < 0.3);
+  // The pull matters: from a start away from the posture, the default solver ends nearer to
+  // the posture than one without the pull (both converged).
+  ik_options<double> none;
+  none.posture_gain = 0;
+  const ik_solver<double, 7> unpulled(panda(), none);
+  Eigen::Matrix<double, 7, 1> start = panda_rest_pose();
+  start[0] += 0.6;
+  start[2] -= 0.6;
+  const ik_result<double, 7> with = solver.solve(moved, start);
+  const ik_result<double, 7> without = unpulled.solve(moved, start);
+  REQUIRE(with.converged);
+  REQUIRE(without.converged);
+  CHECK((with.q - panda_rest_pose()).norm() < (without.q - panda_rest_pose()).norm());
 }
 
 TEST_CASE("IK is deterministic: the same engine state gives the same bits", "[arm][ik]") {
-  const ik_solver<double, 7> solver(panda());
+  // Five iterations an attempt: too few from the lower limits, so restarts are drawn.
+  ik_options<double> short_attempts;
+  short_attempts.max_iterations = 5;
+  const ik_solver<double, 7> solver(panda(), short_attempts);
   std::mt19937_64 a(5), b(5), t(6);
   const frame<> target = tcp_pose(solver.chain(), random_configuration(solver.chain(), t));
   // A start far from the target, so restarts are likely to be used.
   Eigen::Matrix<double, 7, 1> start = solver.chain().lower();
   const ik_result<double, 7> ra = solver.solve(target, start, a);
   const ik_result<double, 7> rb = solver.solve(target, start, b);
+  REQUIRE(ra.attempts > 1);  // the engine was used
   CHECK(ra.q == rb.q);
+  CHECK(ra.attempts == rb.attempts);
   CHECK(ra.iterations == rb.iterations);
+  CHECK(ra.position_error == rb.position_error);
+  CHECK(ra.orientation_error == rb.orientation_error);
   CHECK(a() == b());
 }
 

@@ -123,10 +123,14 @@ TEST_CASE("the kinematics' sincos matches std::sin and std::cos on joint angles"
   }
   INFO("largest difference " << worst);
   CHECK(worst < 2e-15);
-  float sf = 0, cf = 0;
-  detail::sincos(2.5f, sf, cf);
-  CHECK(std::abs(sf - std::sin(2.5f)) < 1e-6f);
-  CHECK(std::abs(cf - std::cos(2.5f)) < 1e-6f);
+  float worst_float = 0;
+  for (float x = -20; x <= 20; x += 1e-3f) {
+    float sf = 0, cf = 0;
+    detail::sincos(x, sf, cf);
+    worst_float = std::max({worst_float, std::abs(sf - std::sin(x)), std::abs(cf - std::cos(x))});
+  }
+  INFO("largest float difference " << worst_float);
+  CHECK(worst_float < 1e-6f);
   double s = 0, c = 0;
   detail::sincos(999.9, s, c);  // the edge of its range
   CHECK(std::abs(s - std::sin(999.9)) < 1e-12);

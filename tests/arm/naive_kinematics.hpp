@@ -16,11 +16,11 @@ template <class Scalar>
 using matrix4 = Eigen::Matrix<Scalar, 4, 4>;
 
 // Craig's modified DH link transform Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d), written out
-// (Craig, eq. 3.6), with sin α and cos α computed here as a naive version would.
+// (Craig, eq. 3.6). sin α and cos α are the chain's precomputed ones, as in the fused pass, so
+// the two differ only in how they multiply (and in the fused pass's sin/cos of θ).
 template <class Scalar>
-[[nodiscard]] matrix4<Scalar> mdh_matrix(Scalar a, Scalar alpha, Scalar d, Scalar theta) {
+[[nodiscard]] matrix4<Scalar> mdh_matrix(Scalar a, Scalar sa, Scalar ca, Scalar d, Scalar theta) {
   const Scalar ct = std::cos(theta), st = std::sin(theta);
-  const Scalar ca = std::cos(alpha), sa = std::sin(alpha);
   matrix4<Scalar> t;
   t << ct, -st, 0, a,                  //
       st * ca, ct * ca, -sa, -sa * d,  //
@@ -44,8 +44,9 @@ template <class Scalar, int N>
   naive_result<Scalar, N> r;
   matrix4<Scalar> t = matrix4<Scalar>::Identity();
   for (int i = 0; i < N; ++i) {
-    const auto& j = chain.joint(static_cast<std::size_t>(i));
-    t = t * mdh_matrix(j.a, j.alpha, j.d, q[i] + j.theta_offset);
+    const auto k = static_cast<std::size_t>(i);
+    const auto& j = chain.joint(k);
+    t = t * mdh_matrix(j.a, chain.sin_alpha(k), chain.cos_alpha(k), j.d, q[i] + j.theta_offset);
     r.links[static_cast<std::size_t>(i)] = t;
   }
   r.flange = t * chain.flange().matrix();

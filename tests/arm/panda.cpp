@@ -1,5 +1,6 @@
 #include "ltldiff/arm/panda.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 

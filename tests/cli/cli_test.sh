@@ -218,8 +218,17 @@ expect arm-fk-rest-value 0 '0.615 0.000 0.170 0.000 1.000 0.000 0.000 0.615 0.00
 cut -d' ' -f1-7 "$tmp/out" >"$tmp/pose.txt"
 printf '# rest pose, CSV\n\n%s\n' "${rest// /, }" >"$tmp/rest.csv"
 expect_match arm-fk-jacobian-count 0 '^([^ ]+ ){55}[^ ]+$' -- "$bin" arm fk --jacobian "$tmp/rest.csv"
+# Row-major, linear rows first, at the flange (0.615, 0, 0.273): fields 16 and 22 are
+# J(0,1) = dx/dq2 = -0.060 (-0.163 at the TCP) and J(1,0) = dy/dq1 = x = 0.615.
+expect arm-fk-jacobian-entries 0 '-0.060 0.615' '' -- \
+  awk '{printf "%.3f %.3f\n", $16, $22}' "$tmp/out"
 # ik of the rest TCP pose, then fk of the answer: the same position to 1e-4 m and the same
 # rotation (|q·q'| ≈ 1: at rest qw ≈ 0, so the sign of q may differ).
+# The target is the TCP pose of the j4 = -pi/2 variant (robofactory-tasks.md §1), solved from the
+# rest pose: a real solve, not the start returned.
+echo '0 0.39269908169872414 0 -1.5707963267948966 0 2.356194490192345 0.7853981633974483' >"$tmp/bent.txt"
+expect_match arm-fk-bent 0 '^0\.74' -- "$bin" arm fk "$tmp/bent.txt"
+cut -d' ' -f1-7 "$tmp/out" >"$tmp/pose.txt"
 expect_match arm-ik-rest 0 '^([^ ]+ ){6}[^ ]+$' -- "$bin" arm ik "$tmp/pose.txt"
 cp "$tmp/out" "$tmp/ik.txt"
 expect_match arm-fk-of-ik 0 '.' -- "$bin" arm fk "$tmp/ik.txt"

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -66,13 +67,24 @@ template <class Scalar>
   return {a.rotation * b.rotation, a.rotation * b.translation + a.translation};
 }
 
-// The rotation as a unit quaternion (w, x, y, z) with w ≥ 0, so each orientation prints one way.
+// The rotation as a unit quaternion (w, x, y, z) with w ≥ 0, so each orientation prints one
+// way. For a half turn w is 0 up to rounding and its sign would be the rounding's: there w is
+// set to 0 and the sign taken so that the largest of |x|, |y|, |z| is positive (the rest
+// pose's TCP, Rx(π), is (0, 1, 0, 0) on every toolchain).
 template <class Scalar>
 [[nodiscard]] Eigen::Matrix<Scalar, 4, 1> to_wxyz(const Eigen::Matrix<Scalar, 3, 3>& rotation) {
   Eigen::Quaternion<Scalar> q(rotation);
   q.normalize();
   Eigen::Matrix<Scalar, 4, 1> wxyz(q.w(), q.x(), q.y(), q.z());
-  if (wxyz[0] < 0) wxyz = -wxyz;
+  if (std::abs(wxyz[0]) <= 16 * std::numeric_limits<Scalar>::epsilon()) {
+    wxyz[0] = 0;
+    Eigen::Index k = 0;
+    wxyz.template tail<3>().cwiseAbs().maxCoeff(&k);
+    if (wxyz[1 + k] < 0) wxyz = -wxyz;
+    wxyz.normalize();
+  } else if (wxyz[0] < 0) {
+    wxyz = -wxyz;
+  }
   return wxyz;
 }
 
@@ -80,12 +92,13 @@ template <class Scalar>
 // finite or whose norm is (near) zero has no rotation: ltldiff::error naming it.
 template <class Scalar>
 [[nodiscard]] Eigen::Matrix<Scalar, 3, 3> from_wxyz(Scalar w, Scalar x, Scalar y, Scalar z) {
-  const Eigen::Quaternion<Scalar> q(w, x, y, z);
-  const Scalar n = q.norm();
-  if (!std::isfinite(n)) throw error::create("ltldiff::arm::from_wxyz: quaternion is not finite");
+  const Eigen::Matrix<Scalar, 4, 1> v(w, x, y, z);
+  if (!v.allFinite()) throw error::create("ltldiff::arm::from_wxyz: quaternion is not finite");
+  const Scalar n = v.stableNorm();  // no overflow for large finite entries
   if (n < Scalar(1e-6))
     throw error::create("ltldiff::arm::from_wxyz: quaternion of zero norm has no rotation");
-  return q.normalized().toRotationMatrix();
+  const Eigen::Matrix<Scalar, 4, 1> u = v / n;
+  return Eigen::Quaternion<Scalar>(u[0], u[1], u[2], u[3]).toRotationMatrix();
 }
 
 // The rotation vector ω (axis × angle, angle in [0, π]) with exp([ω]×) · current = target,

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -98,7 +100,8 @@ class ik_solver {
   }
 
   // The attempt from `start`, then up to options().restarts attempts from configurations drawn
-  // uniformly within the limits from `engine`, until one converges. The engine is the only
+  // uniformly within the limits (a joint without finite limits: within one turn, [−π, π]) from
+  // `engine`, until one converges. The engine is the only
   // source of randomness: the same engine state gives the same result, bit for bit.
   template <class Derived>
   [[nodiscard]] ik_result<Scalar, N> solve(const frame<Scalar>& target,
@@ -107,7 +110,8 @@ class ik_solver {
     check(target, start);
     ik_result<Scalar, N> r;
     attempt(target, chain_.clamp(start), r);
-    const vector lo = chain_.lower(), hi = chain_.upper();
+    constexpr Scalar pi = std::numbers::pi_v<Scalar>;
+    const vector lo = chain_.lower().cwiseMax(-pi), hi = chain_.upper().cwiseMin(pi);
     for (int k = 0; k < options_.restarts && !r.converged; ++k) {
       vector q;
       for (int i = 0; i < N; ++i) {

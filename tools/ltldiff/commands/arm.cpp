@@ -1,9 +1,11 @@
 // ltldiff arm: forward and inverse kinematics of the Panda, one pose or joint vector a line.
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "../command.hpp"
@@ -99,20 +101,29 @@ int run_fk(const std::string& path, bool jacobian) {
 int run_ik(const std::string& path, std::uint64_t seed) {
   const std::string source = input_name(path);
   const std::vector<row> rows = read_rows(read_input(path, "pose file"), source, "pose values");
-  const arm::ik_solver<double, 7> solver(arm::panda());
-  std::mt19937_64 engine(seed);
-  int failed = 0;
+  // Every target first, so a bad quaternion is reported before any answer is printed.
+  std::vector<arm::frame<double>> targets;
   for (const row& r : rows) {
     const auto& v = r.values;
     arm::frame<double> target;
     target.translation = Eigen::Vector3d(v[0], v[1], v[2]);
     try {
       target.rotation = arm::from_wxyz(v[3], v[4], v[5], v[6]);
-    } catch (const ltldiff::error&) {
-      throw error::create(source + ':' + std::to_string(r.line) +
-                          ": quaternion of zero norm has no rotation");
+    } catch (const ltldiff::error& e) {  // "ltldiff::arm::from_wxyz: <reason>"
+      const std::string_view what = e.what();
+      const std::size_t colon = what.find(": ");
+      throw error::create(
+          source + ':' + std::to_string(r.line) + ": " +
+          std::string(colon == std::string_view::npos ? what : what.substr(colon + 2)));
     }
-    const arm::ik_result<double, 7> s = solver.solve(target, arm::panda_rest_pose(), engine);
+    targets.push_back(target);
+  }
+  const arm::ik_solver<double, 7> solver(arm::panda());
+  std::mt19937_64 engine(seed);
+  int failed = 0;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const row& r = rows[t];
+    const arm::ik_result<double, 7> s = solver.solve(targets[t], arm::panda_rest_pose(), engine);
     std::string out;
     if (s.converged) {
       for (int i = 0; i < 7; ++i) out += format_number(s.q[i]) + (i == 6 ? "\n" : " ");
@@ -157,7 +168,8 @@ const command arm_command{
     "       ltldiff arm ik [FILE | -] [--seed S]\n"
     "\n"
     "The arm is ManiSkill's Panda (docs/arm.md); poses are in the robot base frame, in m, as\n"
-    "x y z qw qx qy qz (a wxyz quaternion, printed with qw >= 0). Input: 7 numbers a line,\n"
+    "x y z qw qx qy qz (a wxyz quaternion, printed with qw >= 0; ik normalises the quaternion\n"
+    "it is given). Input: 7 numbers a line,\n"
     "separated by commas or blanks, from FILE or standard input ('-' or none); blank lines\n"
     "and lines starting with '#' are skipped. A line that is not 7 finite numbers (or, for\n"
     "ik, whose quaternion has zero norm) is an error naming it, before anything is printed.\n"

@@ -33,8 +33,7 @@ inline constexpr double cos_taylor[] = {
 };
 
 // s = sin x, c = cos x, within 2e-15 of std::sin and std::cos for |x| ≤ 20 in double (tests/arm/
-// kinematics.cpp). Scalar is float or double; float evaluates
-// the double coefficients in float (the higher terms then vanish below its precision).
+// kinematics.cpp). Scalar is float or double; float uses the first terms only.
 inline constexpr double sincos_range = 1000;
 
 // Precondition: |x| ≤ sincos_range (so not NaN).
@@ -54,10 +53,14 @@ inline void sincos(Scalar x, Scalar& s, Scalar& c) noexcept {
   const auto k = static_cast<std::int64_t>(kf);
   const Scalar r = (x - kf * pio2_hi) - kf * pio2_lo;
   const Scalar r2 = r * r;
-  Scalar ps = Scalar(sin_taylor[7]);
-  for (int i = 6; i >= 0; --i) ps = ps * r2 + Scalar(sin_taylor[i]);
-  Scalar pc = Scalar(cos_taylor[8]);
-  for (int i = 7; i >= 0; --i) pc = pc * r2 + Scalar(cos_taylor[i]);
+  // Float stops where the next term is below its precision (r^11/11!, r^12/12! < 2e-9 on
+  // |r| ≤ π/4); double takes every coefficient.
+  constexpr int sin_terms = sizeof(Scalar) == 4 ? 5 : 8;
+  constexpr int cos_terms = sizeof(Scalar) == 4 ? 6 : 9;
+  Scalar ps = Scalar(sin_taylor[sin_terms - 1]);
+  for (int i = sin_terms - 2; i >= 0; --i) ps = ps * r2 + Scalar(sin_taylor[i]);
+  Scalar pc = Scalar(cos_taylor[cos_terms - 1]);
+  for (int i = cos_terms - 2; i >= 0; --i) pc = pc * r2 + Scalar(cos_taylor[i]);
   ps *= r;
   // Quadrant k mod 4: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s).
   const bool odd = (k & 1) != 0;
