@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../tests/arm/naive_kinematics.hpp"
+#include "../tests/arm/random_configuration.hpp"
 #include "ltldiff/arm.hpp"
 #include "ratio_reporter.hpp"
 
@@ -22,11 +23,8 @@ template <class Scalar>
 std::vector<Eigen::Matrix<Scalar, 7, 1>> configurations() {
   const arm::panda_chain<double> c = arm::panda();
   std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> u(0, 1);
   std::vector<Eigen::Matrix<Scalar, 7, 1>> qs(1024);
-  for (auto& q : qs)
-    for (int i = 0; i < 7; ++i)
-      q[i] = Scalar(c.lower()[i] + u(rng) * (c.upper()[i] - c.lower()[i]));
+  for (auto& q : qs) q = arm::test::random_configuration(c, rng).template cast<Scalar>();
   return qs;
 }
 

@@ -7,21 +7,12 @@
 
 #include "ltldiff/arm/kinematics.hpp"
 #include "ltldiff/arm/panda.hpp"
+#include "random_configuration.hpp"
 
 using namespace ltldiff::arm;
+using ltldiff::arm::test::random_configuration;
 
-namespace {
-
-template <class Scalar>
-Eigen::Matrix<Scalar, 7, 1> random_configuration(const panda_chain<Scalar>& c,
-                                                 std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(0, 1);
-  Eigen::Matrix<Scalar, 7, 1> q;
-  for (int i = 0; i < 7; ++i) q[i] = c.lower()[i] + Scalar(u(rng)) * (c.upper()[i] - c.lower()[i]);
-  return q;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 // Targets: the TCP poses of 1000 configurations drawn uniformly within the limits (seed
 // 2024). Each solve starts at the rest pose, then restarts from the engine (seed 7).

@@ -10,19 +10,14 @@
 
 #include "ltldiff/arm/panda.hpp"
 #include "naive_kinematics.hpp"
+#include "random_configuration.hpp"
 
 using namespace ltldiff::arm;
+using ltldiff::arm::test::random_configuration;
 using vector7 = Eigen::Matrix<double, 7, 1>;
 using jacobian7 = Eigen::Matrix<double, 6, 7>;
 
 namespace {
-
-vector7 random_configuration(const panda_chain<>& c, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(0, 1);
-  vector7 q;
-  for (int i = 0; i < 7; ++i) q[i] = c.lower()[i] + u(rng) * (c.upper()[i] - c.lower()[i]);
-  return q;
-}
 
 // Central differences of the pose at `at`: linear rows from the position, angular rows from
 // the rotation vector between the two perturbed orientations.

@@ -82,20 +82,10 @@ class serial_chain {
   [[nodiscard]] const frame<Scalar>& tool() const noexcept { return tool_; }
   [[nodiscard]] const vector& rest_pose() const noexcept { return rest_; }
 
-  [[nodiscard]] vector lower() const {
-    vector v;
-    for (int i = 0; i < N; ++i) v[i] = joints_[static_cast<std::size_t>(i)].lower;
-    return v;
-  }
-  [[nodiscard]] vector upper() const {
-    vector v;
-    for (int i = 0; i < N; ++i) v[i] = joints_[static_cast<std::size_t>(i)].upper;
-    return v;
-  }
+  [[nodiscard]] vector lower() const { return column(&mdh_joint<Scalar>::lower); }
+  [[nodiscard]] vector upper() const { return column(&mdh_joint<Scalar>::upper); }
   [[nodiscard]] vector velocity_limits() const {
-    vector v;
-    for (int i = 0; i < N; ++i) v[i] = joints_[static_cast<std::size_t>(i)].velocity_limit;
-    return v;
+    return column(&mdh_joint<Scalar>::velocity_limit);
   }
   // True if every q_i lies in [lower_i − tolerance, upper_i + tolerance] (false for NaN).
   template <class Derived>
@@ -134,6 +124,12 @@ class serial_chain {
   }
 
  private:
+  // One field of every joint as a vector.
+  [[nodiscard]] vector column(Scalar mdh_joint<Scalar>::*field) const {
+    vector v;
+    for (int i = 0; i < N; ++i) v[i] = joints_[static_cast<std::size_t>(i)].*field;
+    return v;
+  }
   [[nodiscard]] static vector clamped_zero(const std::array<mdh_joint<Scalar>, N>& joints) {
     vector v;
     for (int i = 0; i < N; ++i) {
