@@ -108,22 +108,27 @@ TEST_CASE("a joint vector of the wrong size is a dimension_error", "[arm][kinema
   CHECK(tcp_pose(c, longer.head<7>()).translation.allFinite());
 }
 
-TEST_CASE("the kinematics' sincos matches std::sin and std::cos on joint angles",
-          "[arm][kinematics]") {
-  double worst = 0;
-  for (double x = -20; x <= 20; x += 1e-3) {
-    double s = 0, c = 0;
+namespace {
+// The largest difference of detail::sincos from std::sin and std::cos on [−20, 20] in steps
+// of 1e-3, in Scalar.
+template <class Scalar>
+Scalar largest_sincos_difference() {
+  Scalar worst = 0;
+  for (Scalar x = -20; x <= 20; x += Scalar(1e-3)) {
+    Scalar s = 0, c = 0;
     detail::sincos(x, s, c);
     worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
   }
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("the kinematics' sincos matches std::sin and std::cos on joint angles",
+          "[arm][kinematics]") {
+  const double worst = largest_sincos_difference<double>();
   INFO("largest difference " << worst);
   CHECK(worst < 2e-15);
-  float worst_float = 0;
-  for (float x = -20; x <= 20; x += 1e-3f) {
-    float sf = 0, cf = 0;
-    detail::sincos(x, sf, cf);
-    worst_float = std::max({worst_float, std::abs(sf - std::sin(x)), std::abs(cf - std::cos(x))});
-  }
+  const float worst_float = largest_sincos_difference<float>();
   INFO("largest float difference " << worst_float);
   CHECK(worst_float < 1e-6f);
   double s = 0, c = 0;

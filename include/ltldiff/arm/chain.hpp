@@ -65,8 +65,8 @@ class serial_chain {
       sin_alpha_[i] = std::sin(j.alpha);
       cos_alpha_[i] = std::cos(j.alpha);
     }
-    if (!detail::all_finite(flange.rotation) || !detail::all_finite(flange.translation) ||
-        !detail::all_finite(tcp.rotation) || !detail::all_finite(tcp.translation))
+    if (!flange.rotation.allFinite() || !flange.translation.allFinite() ||
+        !tcp.rotation.allFinite() || !tcp.translation.allFinite())
       throw error::create("ltldiff::arm::serial_chain: flange and TCP frames must be finite");
     if (!within_limits(rest))
       throw error::create("ltldiff::arm::serial_chain: rest pose outside the joint limits");

@@ -30,8 +30,8 @@ class ltlmag_state {
   using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
   [[nodiscard]] std::size_t next_step() const noexcept { return k_; }
-  [[nodiscard]] std::size_t steps() const noexcept { return steps_; }
-  [[nodiscard]] bool done() const noexcept { return k_ == steps_; }
+  [[nodiscard]] std::size_t steps() const noexcept { return timesteps_.size(); }
+  [[nodiscard]] bool done() const noexcept { return k_ == steps(); }
   [[nodiscard]] Eigen::Index batch() const noexcept { return x_.cols(); }
   [[nodiscard]] const matrix& joint() const noexcept { return x_; }
   // Writable between steps, e.g. to pin the known start of a replanned trajectory
@@ -42,7 +42,7 @@ class ltlmag_state {
 
  private:
   friend class detail::ltlmag_core<Scalar>;
-  std::size_t k_ = 0, steps_ = 0;
+  std::size_t k_ = 0;
   // What the prepared buffers were made for: the networks and the plan's timesteps.
   std::vector<const void*> networks_;
   std::vector<std::size_t> timesteps_;

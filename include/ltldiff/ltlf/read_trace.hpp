@@ -217,7 +217,7 @@ namespace detail {
         i = bare_atom_end(text, i);
         name = std::string(text.substr(begin, i - begin));
         // As in formulas, a bare true or false is a constant, not a name.
-        if (name == "true" || name == "false")
+        if (is_constant_word(name))
           fail(begin, "'" + name + "' is a constant; write \"" + name +
                           "\" for a proposition of that name");
       } else {

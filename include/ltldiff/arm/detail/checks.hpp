@@ -1,5 +1,5 @@
-// ltldiff/arm/detail/checks.hpp — the arm module's input checks: sizes of joint vectors and
-// finiteness, with the throwing paths out of line so the kinematics' fast path stays small.
+// ltldiff/arm/detail/checks.hpp — the arm module's input checks: sizes of joint vectors, with the
+// throwing paths out of line so the kinematics' fast path stays small.
 #pragma once
 
 #include <string>
@@ -28,11 +28,6 @@ inline void check_size(std::string_view where, const Eigen::MatrixBase<Derived>&
                 "a joint vector has one entry per joint");
   if constexpr (Derived::SizeAtCompileTime == Eigen::Dynamic)
     if (v.size() != N || v.cols() != 1) throw_size(where, what, N, v.rows(), v.cols());
-}
-
-template <class Derived>
-[[nodiscard]] bool all_finite(const Eigen::MatrixBase<Derived>& m) {
-  return m.allFinite();
 }
 
 }  // namespace ltldiff::arm::detail

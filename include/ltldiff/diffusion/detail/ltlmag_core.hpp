@@ -95,7 +95,6 @@ class ltlmag_core {
       throw dimension_error::create(
           "ltlmag", "embedding columns (1 for all samples, or 1 per sample)", batch, z.cols());
     state s;
-    s.steps_ = plan_.size();
     s.networks_ = networks();
     s.timesteps_ = steps;
     s.options_ = options_;
@@ -168,7 +167,7 @@ class ltlmag_core {
   [[nodiscard]] matrix finish(state&& s) const {
     if (!s.done())
       throw error::create("ltlmag: finish() after " + std::to_string(s.k_) + " of " +
-                          std::to_string(s.steps_) + " steps");
+                          std::to_string(s.steps()) + " steps");
     return std::move(s.x_);
   }
 
@@ -191,7 +190,7 @@ class ltlmag_core {
       throw error::create(std::string("ltlmag: ") + what +
                           "(): the state was not prepared by this sampler");
     if (s.done())
-      throw error::create(std::string("ltlmag: ") + what + "(): all " + std::to_string(s.steps_) +
+      throw error::create(std::string("ltlmag: ") + what + "(): all " + std::to_string(s.steps()) +
                           " steps are done");
   }
   // eps ← the noise that makes x̂₀ = clamp((x − sqrt(1 − ᾱ) ε̂) / sqrt(ᾱ), ±clip).

@@ -40,10 +40,15 @@ struct token {
   return j;
 }
 
+// `true` and `false` are constants wherever a bare atom could stand (formulas and traces).
+[[nodiscard]] constexpr bool is_constant_word(std::string_view word) noexcept {
+  return word == "true" || word == "false";
+}
+
 // True when `name` can be written bare (without quotes) and reads back as the same atom.
 [[nodiscard]] constexpr bool is_bare_atom(std::string_view name) noexcept {
   return !name.empty() && is_atom_start(name[0]) && bare_atom_end(name, 0) == name.size() &&
-         name != "true" && name != "false";
+         !is_constant_word(name);
 }
 
 // A double-quoted name, the one reader for formulas and traces: `\"` and `\\` are the only
@@ -115,7 +120,7 @@ inline void append_atom(std::string& out, std::string_view name) {
   const auto read_atom = [&] {
     const std::size_t j = bare_atom_end(in, i);
     const std::string_view word = in.substr(i, j - i);
-    if (word == "true" || word == "false")
+    if (is_constant_word(word))
       out.push_back(token{tok::constant, word == "true" ? op::true_ : op::false_, i, j, {}});
     else
       out.push_back(token{tok::atom, op::atom, i, j, std::string(word)});
