@@ -26,7 +26,7 @@ include(GNUInstallDirs)
 #   ltldiff::nn          the MLP, optimisers, safetensors     Eigen
 #   ltldiff::trajectory  trajectory traits and predicates     ltlf + Eigen
 #   ltldiff::diffusion   schedules, denoiser, regressor, LTLMAG   nn + trajectory
-#   ltldiff::arm         arm kinematics (modified DH, Panda, IK)  Eigen
+#   ltldiff::arm         arm kinematics, collision, the world      Eigen + FCL 0.7 + libccd
 #   ltldiff::http        the chat-model backend of spec       spec + cpp-httplib
 #   ltldiff::ltldiff     every component that could be built
 # A component whose dependency is missing is left out (with a message), so a project that
@@ -62,8 +62,14 @@ if(TARGET Eigen3::Eigen)
   ltldiff_component(nn Eigen3::Eigen)
   ltldiff_component(trajectory ltldiff_ltlf Eigen3::Eigen)
   ltldiff_component(diffusion ltldiff_nn ltldiff_trajectory)
-  # Kinematics only need Eigen; FCL and libccd join this component with collision (issue 10).
-  ltldiff_component(arm Eigen3::Eigen)
+endif()
+# The arm world's collision queries run on FCL (over libccd); only this component looks for them.
+find_package(ccd ${ltldiff_requirement})
+find_package(fcl 0.7 ${ltldiff_requirement})
+if(TARGET Eigen3::Eigen AND TARGET fcl AND TARGET ccd)
+  ltldiff_component(arm Eigen3::Eigen fcl ccd)
+elseif(TARGET Eigen3::Eigen)
+  message(STATUS "ltldiff: FCL 0.7 or libccd not found (libfcl-dev, libccd-dev); no ltldiff::arm target")
 endif()
 
 # ltldiff::http — the OpenAI-compatible chat model backend (spec/chat_model.hpp), over Debian's

@@ -1,10 +1,14 @@
 // ltldiff/arm.hpp — the arm module: serial-chain kinematics (modified DH), the Panda preset,
-// and inverse kinematics. Eigen only; collision (FCL, libccd), the world and the tasks follow.
+// inverse kinematics, convex proxies and collision queries (FCL), and the kinematic world.
 #pragma once
 
+#include "ltldiff/arm/arm_model.hpp"
 #include "ltldiff/arm/chain.hpp"
+#include "ltldiff/arm/collision.hpp"
 #include "ltldiff/arm/frame.hpp"
 #include "ltldiff/arm/fwd.hpp"
 #include "ltldiff/arm/ik.hpp"
 #include "ltldiff/arm/kinematics.hpp"
 #include "ltldiff/arm/panda.hpp"
+#include "ltldiff/arm/shape.hpp"
+#include "ltldiff/arm/world.hpp"
