@@ -11,4 +11,5 @@
 #include "ltldiff/arm/kinematics.hpp"
 #include "ltldiff/arm/panda.hpp"
 #include "ltldiff/arm/shape.hpp"
+#include "ltldiff/arm/svg.hpp"
 #include "ltldiff/arm/world.hpp"

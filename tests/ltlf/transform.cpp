@@ -101,6 +101,14 @@ TEST_CASE("transform_operands sees the original node and builds only what fn bui
   CHECK(s.size() == nodes + 3);  // WX b, a & WX b, WX(...): no X over the new operands
 }
 
+TEST_CASE("weak_next_reading turns every X into WX and nothing else", "[ltlf][transform]") {
+  formula_store s;
+  const formula f = parse(s, "G(p -> X F q) & X(a U X b) & WX c & F p");
+  CHECK(to_string(s, weak_next_reading(s, f)) == "G(p -> WX F q) & WX(a U WX b) & WX c & F p");
+  const formula none = parse(s, "G(p -> F q)");
+  CHECK(weak_next_reading(s, none) == none);
+}
+
 TEST_CASE("copy between stores with renaming round-trips", "[ltlf][transform][copy]") {
   const std::uint64_t seed = 5;
   INFO("seed " << seed);

@@ -17,6 +17,7 @@
 
 #include "ltldiff/arm/chain.hpp"
 #include "ltldiff/arm/detail/checks.hpp"
+#include "ltldiff/arm/detail/uniform.hpp"
 #include "ltldiff/arm/frame.hpp"
 #include "ltldiff/arm/fwd.hpp"
 #include "ltldiff/arm/kinematics.hpp"
@@ -115,9 +116,7 @@ class ik_solver {
     for (int k = 0; k < options_.restarts && !r.converged; ++k) {
       vector q;
       for (int i = 0; i < N; ++i) {
-        // 53 bits of the engine as a uniform in [0, 1): the same numbers on every platform,
-        // which std::uniform_real_distribution does not promise.
-        const double u = static_cast<double>(engine() >> 11) * 0x1p-53;
+        const double u = detail::unit_draw(engine);
         q[i] = lo[i] + Scalar(u) * (hi[i] - lo[i]);
       }
       attempt(target, chain_.clamp(q), r);

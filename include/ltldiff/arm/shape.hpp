@@ -122,6 +122,8 @@ struct shape {
                                                           const Eigen::Vector3d& u,
                                                           const Eigen::Vector3d& v,
                                                           int round_vertices = 32) {
+  if (round_vertices < 3)
+    throw error::create("ltldiff::arm::outline: round outlines need at least 3 vertices");
   std::vector<Eigen::Vector3d> points;
   if (s.kind == shape_kind::box) {
     for (int k = 0; k < 8; ++k) {

@@ -20,6 +20,7 @@
 
 #include "ltldiff/arm/arm_model.hpp"
 #include "ltldiff/arm/collision.hpp"
+#include "ltldiff/arm/detail/checks.hpp"
 #include "ltldiff/arm/frame.hpp"
 #include "ltldiff/arm/kinematics.hpp"
 #include "ltldiff/arm/panda.hpp"
@@ -61,7 +62,8 @@ struct goal_disc {
   double radius = 0.1;
 };
 
-// RoboFactory's table: a kinematic box whose top is z = 0 (robofactory-tasks.md §0).
+// RoboFactory's table: a kinematic box whose top is z = 0 (robofactory-tasks.md §0). Objects
+// settle onto the top of whatever table the scene has.
 [[nodiscard]] inline shape robofactory_table() {
   return shape::box(3.0225, 6.045, 0.9196, frame<>::offset(-0.12, 0, -0.4598));
 }
@@ -134,6 +136,12 @@ class world {
       arms_.push_back(a);
       update_kinematics(i);
     }
+    for (const goal_disc& g : scene_.goals)
+      if (!g.centre.allFinite() || !(g.radius > 0) || !std::isfinite(g.radius))
+        throw error::create("ltldiff::arm::world: goal '" + g.name +
+                            "': centre must be finite and radius > 0");
+    table_top_ = scene_.table.pose.translation.z() +
+                 half_extent(scene_.table, scene_.table.pose, Eigen::Vector3d::UnitZ());
     for (const object_spec& o : scene_.objects) {
       if (o.shapes.empty() || o.name.empty())
         throw error::create("ltldiff::arm::world: every object has a name and a shape");
@@ -199,6 +207,20 @@ class world {
   [[nodiscard]] const world_options& options() const noexcept { return options_; }
   [[nodiscard]] long steps() const noexcept { return steps_; }
   [[nodiscard]] double time() const noexcept { return double(steps_) * options_.dt; }
+
+  // Puts arm i at joint positions q (clamped into the limits) at once, without a step: the
+  // kinematics and the objects it carries follow; no grasp starts or ends. For finite
+  // differences and planning look-ahead on a copy of the world.
+  template <class Derived>
+  void place_arm(std::size_t i, const Eigen::MatrixBase<Derived>& q) {
+    detail::check_size<panda_dof>("ltldiff::arm::world::place_arm", q);
+    if (!q.allFinite()) throw error::create("ltldiff::arm::world::place_arm: joints not finite");
+    arms_.at(i).q = model_.chain.clamp(q);
+    update_kinematics(i);
+    carry();
+    settle();
+    collision_.reset();
+  }
 
   // The object's index by name; ltldiff::error naming it and the scene's objects if absent.
   [[nodiscard]] std::size_t object_index(std::string_view name) const {
@@ -319,7 +341,7 @@ class world {
   static Eigen::Matrix3d yaw_only(const Eigen::Matrix3d& r) {
     // The heading of the object's x axis, or of its y axis if x points (nearly) up.
     Eigen::Vector3d x = r.col(0);
-    if (std::hypot(x.x(), x.y()) < 1e-6) x = -r.col(1).cross(Eigen::Vector3d::UnitZ());
+    if (std::hypot(x.x(), x.y()) < 1e-6) x = r.col(1).cross(Eigen::Vector3d::UnitZ());
     return frame<>::rotation_z(std::atan2(x.y(), x.x())).rotation;
   }
 
@@ -428,7 +450,7 @@ class world {
   }
 
   // Every free object with fewer holders than it needs (none, or one of a two-handed object's
-  // two) comes to rest on the highest support under its footprint — the table (z = 0), or the
+  // two) comes to rest on the highest support under its footprint — the table top, or the
   // top of any shape of another object — at most `support_tolerance` above its bottom, with its
   // yaw kept. Lowest objects first, so a stack settles from the bottom up.
   void settle() {
@@ -445,7 +467,7 @@ class world {
       std::vector<std::vector<Eigen::Vector2d>> mine;
       for (const shape& s : scene_.objects[j].shapes)
         mine.push_back(footprint(s, objects_[j].pose * s.pose));
-      double support = 0;  // the table top
+      double support = table_top_;
       for (std::size_t m = 0; m < objects_.size(); ++m) {
         if (m == j) continue;
         for (const shape& s : scene_.objects[m].shapes) {
@@ -506,6 +528,7 @@ class world {
   std::vector<arm_state> arms_;
   std::vector<object_state> objects_;
   std::vector<double> previous_finger_;
+  double table_top_ = 0;
   long steps_ = 0;
   mutable collision_cache collision_;
 };

@@ -114,11 +114,7 @@ template <class Atom>
         ++i;
     }
     for (formula c : kept) r.conflict.push_back(to_string(store, c));
-    // Every X read as WX, nested ones included; only the new nodes are built.
-    const formula weak = transform_operands(f, [&](formula g, formula a, formula b) {
-      return g.is(op::next) ? store.make(op::weak_next, a) : with_operands(store, g, a, b);
-    });
-    r.weak_next_witness = to_dfa(store, weak, sigma).shortest(true);
+    r.weak_next_witness = to_dfa(store, weak_next_reading(store, f), sigma).shortest(true);
     r.weak_next_repairs = r.weak_next_witness.has_value();
     return r;
   }

@@ -1,5 +1,5 @@
 // ltldiff/ltlf/transform.hpp — rebuilding formulas: bottom-up transforms over the DAG, copies
-// between stores, and flattening / building n-ary & and | chains.
+// between stores, flattening / building n-ary & and | chains, and the weak-next reading.
 #pragma once
 
 #include <algorithm>
@@ -155,6 +155,15 @@ template <class Atom>
 template <class Atom>
 [[nodiscard]] formula make_or(basic_formula_store<Atom>& store, std::span<const formula> xs) {
   return junction(store, op::or_, xs);
+}
+
+// f with every X (nested ones too) read as WX: the reading under which a condition that stays
+// true to the end of a trace no longer demands a step after the last. Only new nodes are built.
+template <class Atom>
+[[nodiscard]] formula weak_next_reading(basic_formula_store<Atom>& store, formula f) {
+  return transform_operands(f, [&](formula g, formula a, formula b) {
+    return g.is(op::next) ? store.make(op::weak_next, a) : with_operands(store, g, a, b);
+  });
 }
 
 }  // namespace ltldiff::ltlf

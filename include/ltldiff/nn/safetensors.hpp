@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 
 #include "ltldiff/detail/read_file.hpp"
+#include "ltldiff/detail/write_file.hpp"
 #include "ltldiff/error.hpp"
 #include "ltldiff/nn/detail/safetensors_header.hpp"
 #include "ltldiff/nn/fwd.hpp"
@@ -420,33 +421,14 @@ inline const tensor& safetensors::checked(std::string_view name, dtype type,
       std::span(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()), file.string());
 }
 
-// Writes `st` to `file.tmp` beside it, then renames that over `file`: a failed write leaves
-// an existing `file` as it was (the rename replaces it in one step on POSIX file systems).
-// The new file has default permissions, not the old file's. I/O failures are ltldiff::error;
-// nothing is touched when to_bytes() fails.
+// Writes `st` to `file.tmp` beside it, then renames that over `file` (detail::write_file): a
+// failed write leaves an existing `file` as it was. I/O failures are ltldiff::error; nothing is
+// touched when to_bytes() fails.
 inline void write_safetensors(const std::filesystem::path& file, const safetensors& st) {
   const std::vector<unsigned char> bytes = to_bytes(st);
-  std::filesystem::path temp = file;
-  temp += ".tmp";
-  const std::string prefix = "cannot write safetensors file '" + file.string() + "': ";
-  std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-  // Nothing was created when the open fails, so there is nothing to remove.
-  if (!out)
-    throw error::create(prefix + "cannot create '" + temp.string() + "': " + std::strerror(errno));
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  std::error_code ec;
-  if (!out) {
-    std::filesystem::remove(temp, ec);
-    throw error::create(prefix + "error writing '" + temp.string() + "'");
-  }
-  std::filesystem::rename(temp, file, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    std::filesystem::remove(temp, ec);
-    throw error::create(prefix + "cannot rename '" + temp.string() + "' to it: " + why);
-  }
+  ltldiff::detail::write_file(
+      file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+      "safetensors file");
 }
 
 }  // namespace ltldiff::nn

@@ -1,0 +1,257 @@
+// ltldiff/arm/margin.hpp — signed margins of world predicates with their gradients with respect
+// to every agent's joint positions, built from tracked points (a world point and its Jacobian)
+// by a small algebra (differences, distances, min, max). One definition gives a proposition's
+// verdict (margin > 0), its robustness (the margin) and its guidance gradient.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ltldiff/arm/frame.hpp"
+#include "ltldiff/arm/kinematics.hpp"
+#include "ltldiff/arm/shape.hpp"
+#include "ltldiff/arm/world.hpp"
+
+namespace ltldiff::arm {
+
+// value > 0 means true; `gradient` is ∂value/∂q over all agents' joints, agent-major
+// (7 per agent), in rad⁻¹ · (the margin's unit). Where the value is a min or max the gradient
+// is that of the active term; where a distance is exactly zero, zero.
+struct margin {
+  double value = 0;
+  Eigen::RowVectorXd gradient;
+
+  [[nodiscard]] bool holds() const noexcept { return value > 0; }
+};
+
+// A world point and its 3 × (7 · agents) Jacobian with respect to the joint positions.
+struct tracked_point {
+  Eigen::Vector3d value = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian;
+};
+
+// The Jacobians of one world state, computed once and shared by every predicate on it.
+class margin_context {
+ public:
+  explicit margin_context(const world& w) : world_(&w) {
+    jacobians_.resize(w.arms());
+    for (std::size_t i = 0; i < w.arms(); ++i) {
+      const arm_state& a = w.arm(i);
+      chain_frames<double, panda_dof> f;
+      Eigen::Matrix<double, 6, panda_dof> j;
+      forward_kinematics(w.model().chain, a.q, f, j, jacobian_point::tcp);
+      // Base frame → world: both the linear and the angular rows turn with the base.
+      jacobians_[i].topRows<3>() = a.base.rotation * j.topRows<3>();
+      jacobians_[i].bottomRows<3>() = a.base.rotation * j.bottomRows<3>();
+    }
+  }
+
+  [[nodiscard]] const world& state() const noexcept { return *world_; }
+  [[nodiscard]] Eigen::Index joints() const noexcept {
+    return panda_dof * Eigen::Index(world_->arms());
+  }
+  [[nodiscard]] margin constant(double value) const {
+    return {value, Eigen::RowVectorXd::Zero(joints())};
+  }
+  [[nodiscard]] tracked_point fixed(const Eigen::Vector3d& p) const {
+    return {p, Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, joints())};
+  }
+
+  // Agent i's TCP.
+  [[nodiscard]] tracked_point tcp(std::size_t i) const {
+    tracked_point p = fixed(world_->arm(i).tcp.translation);
+    p.jacobian.middleCols<panda_dof>(panda_dof * Eigen::Index(i)) = jacobians_[i].topRows<3>();
+    return p;
+  }
+
+  // A point given in the object's frame (its origin by default). While the object is carried
+  // it moves rigidly with its holders' TCPs (their mean, for two): each holder contributes
+  // J_v − [x − p_tcp]× J_ω; otherwise it does not depend on the joints.
+  [[nodiscard]] tracked_point object_point(
+      std::size_t j, const Eigen::Vector3d& local = Eigen::Vector3d::Zero()) const {
+    const object_state& o = world_->object(j);
+    tracked_point p = fixed(o.pose.apply(local));
+    if (int(o.holders.size()) < world_->object_spec_of(j).holders_needed) return p;
+    const double share = 1.0 / double(o.holders.size());
+    for (const grasp& g : o.holders)
+      p.jacobian.middleCols<panda_dof>(panda_dof * Eigen::Index(g.arm)) +=
+          share * point_jacobian(g.arm, p.value);
+    return p;
+  }
+
+  // ∂x/∂q_i of a point x fixed to agent i's TCP frame.
+  [[nodiscard]] Eigen::Matrix<double, 3, panda_dof> point_jacobian(std::size_t i,
+                                                                   const Eigen::Vector3d& x) const {
+    const Eigen::Vector3d r = x - world_->arm(i).tcp.translation;
+    Eigen::Matrix3d cross;
+    cross << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+    return jacobians_[i].topRows<3>() - cross * jacobians_[i].bottomRows<3>();
+  }
+
+ private:
+  const world* world_;
+  std::vector<Eigen::Matrix<double, 6, panda_dof>> jacobians_;
+};
+
+// The algebra. Every operation carries the gradient along.
+[[nodiscard]] inline margin operator-(margin a) {
+  a.value = -a.value;
+  a.gradient = -a.gradient;
+  return a;
+}
+[[nodiscard]] inline margin operator+(margin a, const margin& b) {
+  a.value += b.value;
+  a.gradient += b.gradient;
+  return a;
+}
+[[nodiscard]] inline margin operator-(margin a, const margin& b) {
+  a.value -= b.value;
+  a.gradient -= b.gradient;
+  return a;
+}
+[[nodiscard]] inline margin operator+(margin a, double c) {
+  a.value += c;
+  return a;
+}
+[[nodiscard]] inline margin operator-(margin a, double c) {
+  a.value -= c;
+  return a;
+}
+[[nodiscard]] inline margin operator-(double c, margin a) {
+  return -(std::move(a) - c);
+}
+[[nodiscard]] inline margin operator*(double c, margin a) {
+  a.value *= c;
+  a.gradient *= c;
+  return a;
+}
+// The smaller (conjunction) and the larger (disjunction); ties take the first.
+[[nodiscard]] inline margin min(const margin& a, const margin& b) {
+  return b.value < a.value ? b : a;
+}
+[[nodiscard]] inline margin max(const margin& a, const margin& b) {
+  return b.value > a.value ? b : a;
+}
+[[nodiscard]] inline margin min(std::initializer_list<margin> ms) {
+  return *std::min_element(ms.begin(), ms.end(),
+                           [](const margin& a, const margin& b) { return a.value < b.value; });
+}
+
+[[nodiscard]] inline margin abs(const margin& a) {
+  return a.value < 0 ? -a : a;
+}
+
+// One coordinate of a point (0 x, 1 y, 2 z).
+[[nodiscard]] inline margin coordinate(const tracked_point& p, int axis) {
+  return {p.value[axis], p.jacobian.row(axis)};
+}
+// ‖a − b‖, over all three axes or (xy) the horizontal ones only.
+[[nodiscard]] inline margin distance(const tracked_point& a, const tracked_point& b,
+                                     bool xy_only = false) {
+  Eigen::Vector3d d = a.value - b.value;
+  if (xy_only) d.z() = 0;
+  const double n = d.norm();
+  margin m{n, Eigen::RowVectorXd::Zero(a.jacobian.cols())};
+  if (n > 0) m.gradient = (d / n).transpose() * (a.jacobian - b.jacobian);
+  return m;
+}
+[[nodiscard]] inline margin xy_distance(const tracked_point& a, const tracked_point& b) {
+  return distance(a, b, true);
+}
+
+// The signed distance from a point to a shape whose world pose is `pose` (m: > 0 outside,
+// < 0 inside), with its gradient through the point.
+[[nodiscard]] inline margin signed_distance(const shape& s, const frame<>& pose,
+                                            const tracked_point& p) {
+  const Eigen::Vector3d x = pose.rotation.transpose() * (p.value - pose.translation);
+  Eigen::Vector3d n_local = Eigen::Vector3d::Zero();  // ∂distance/∂x in the shape's axes
+  double value = 0;
+  const auto radial = [&](const Eigen::Vector3d& v, double r) {
+    const double len = v.norm();
+    value = len - r;
+    if (len > 0) n_local = v / len;
+  };
+  switch (s.kind) {
+    case shape_kind::box: {
+      const Eigen::Vector3d q = x.cwiseAbs() - s.size / 2;
+      const Eigen::Vector3d out = q.cwiseMax(0.0);
+      if (out.norm() > 0) {
+        value = out.norm();
+        n_local = out.cwiseProduct(x.cwiseSign()) / value;
+      } else {
+        Eigen::Index k = 0;
+        value = q.maxCoeff(&k);
+        n_local[k] = x[k] < 0 ? -1 : 1;
+      }
+      break;
+    }
+    case shape_kind::capsule: {
+      const double z = std::clamp(x.z(), -s.length / 2, s.length / 2);
+      radial(x - Eigen::Vector3d(0, 0, z), s.radius);
+      break;
+    }
+    case shape_kind::cylinder: {
+      const double rho = std::hypot(x.x(), x.y());
+      const Eigen::Vector2d q(rho - s.radius, std::abs(x.z()) - s.length / 2);
+      const Eigen::Vector3d side =
+          rho > 0 ? Eigen::Vector3d(x.x() / rho, x.y() / rho, 0) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d cap(0, 0, x.z() < 0 ? -1 : 1);
+      if (q.x() > 0 && q.y() > 0) {
+        value = q.norm();
+        n_local = (q.x() * side + q.y() * cap) / value;
+      } else if (q.x() > q.y()) {
+        value = q.x();
+        n_local = side;
+      } else {
+        value = q.y();
+        n_local = cap;
+      }
+      break;
+    }
+  }
+  return {value, (pose.rotation * n_local).transpose() * p.jacobian};
+}
+
+// "Agent i holds object j" as a margin whose sign is world::holds(i, j):
+// - held: min(2 · release_slack − (opening − grasped width), slip_distance − drift), where the
+//   drift is how far the grasp point has moved from where it holds (0 while carried): it
+//   reaches zero where the fingers open far enough to let go, or the grasp slips;
+// - not held: −max(d − grasp_margin, opening − width, 0), with d the TCP's signed distance to
+//   the nearest of the object's shapes and width that shape's width along the closing axis:
+//   how far the TCP and the fingers are from closing on it, and at least 1 µm, so the sign is
+//   exactly the verdict (−1e-6 on the attach boundary itself).
+[[nodiscard]] inline margin grasp_margin(const margin_context& c, std::size_t i, std::size_t j) {
+  const world& w = c.state();
+  const world_options& opt = w.options();
+  const arm_state& a = w.arm(i);
+  const double opening = 2 * a.finger;
+  for (const grasp& g : w.object(j).holders) {
+    if (g.arm != i) continue;
+    const margin open = c.constant(2 * opt.release_slack - (opening - g.width));
+    tracked_point implied = c.fixed((a.tcp * g.object_in_tcp).translation);
+    implied.jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, c.joints());
+    implied.jacobian.middleCols<panda_dof>(panda_dof * Eigen::Index(i)) =
+        c.point_jacobian(i, implied.value);
+    const margin drift = distance(implied, c.object_point(j));
+    return min(open, opt.slip_distance - drift);
+  }
+  const object_spec& spec = w.object_spec_of(j);
+  const tracked_point tcp = c.tcp(i);
+  margin best = c.constant(std::numeric_limits<double>::infinity());
+  double width = 0;
+  for (const shape& s : spec.shapes) {
+    const frame<> pose = w.object(j).pose * s.pose;
+    const margin d = signed_distance(s, pose, tcp);
+    if (d.value < best.value) {
+      best = d;
+      width = 2 * half_extent(s, pose, a.tcp.rotation.col(1));
+    }
+  }
+  return -max(max(best - opt.grasp_margin, c.constant(opening - width)), c.constant(1e-6));
+}
+
+}  // namespace ltldiff::arm

@@ -1,0 +1,136 @@
+// Every task: its formula is the paper's (data/specs), its scripted solution succeeds on ≥ 95
+// of 100 seeds and satisfies the WX reading, scenes are deterministic, and the propositions'
+// gradients match finite differences near their boundaries.
+#include "ltldiff/arm/tasks.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+using namespace ltldiff::arm;
+
+namespace {
+
+std::string spec_field(const std::string& name, const std::string& field) {
+  std::ifstream in(std::string(LTLDIFF_DATA_DIR) + "/specs/" + name + ".json");
+  REQUIRE(in);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const std::string key = "\"" + field + "\": ";
+  const std::size_t at = text.find(key);
+  REQUIRE(at != std::string::npos);
+  const std::size_t begin = text.find('"', at + key.size()) + 1;
+  return text.substr(begin, text.find('"', begin) - begin);
+}
+
+}  // namespace
+
+TEST_CASE("each task carries the paper's formula and agent count", "[arm][tasks]") {
+  for (const task& t : all_tasks()) {
+    INFO(t.name);
+    CHECK(t.formula == spec_field(t.name, "ltl_formula"));
+    CHECK(t.title == spec_field(t.name, "task"));
+    CHECK(t.make_scene);
+    std::mt19937_64 e(0);
+    CHECK(t.make_scene(e).arms.size() == t.agents);
+  }
+  CHECK(find_task("pick_meat").agents == 1);
+  CHECK_THROWS_WITH(find_task("pick_fish"), Catch::Contains("no task 'pick_fish'"));
+}
+
+TEST_CASE("scripted solutions succeed and satisfy the WX reading", "[arm][tasks][script]") {
+  for (const task& t : all_tasks()) {
+    int successes = 0, satisfied = 0;
+    std::string failures;
+    for (std::uint64_t seed = 0; seed < 100; ++seed) {
+      const episode e = run_script(t, seed);
+      successes += e.success;
+      satisfied += e.success && e.satisfied;
+      if (!e.success && failures.size() < 2000)
+        failures +=
+            "seed " + std::to_string(seed) + ": " + (e.planned ? "check failed" : e.failure) + "\n";
+    }
+    INFO(t.name << ": " << successes << " successes\n" << failures);
+    CHECK(successes >= 95);
+    CHECK(satisfied == successes);
+  }
+}
+
+TEST_CASE("same seed, same scene and episode; different seeds, different scenes", "[arm][tasks]") {
+  for (const task& t : all_tasks()) {
+    INFO(t.name);
+    const episode a = run_script(t, 7), b = run_script(t, 7), c = run_script(t, 8);
+    CHECK(a.actions == b.actions);
+    CHECK(a.trace == b.trace);
+    CHECK(a.margins == b.margins);
+    std::mt19937_64 e7(7), e8(8);
+    const scene s7 = t.make_scene(e7), s8 = t.make_scene(e8);
+    bool differs = false;
+    for (std::size_t j = 0; j < s7.objects.size(); ++j)
+      differs = differs || s7.objects[j].pose.translation != s8.objects[j].pose.translation;
+    CHECK(differs);
+    CHECK(a.actions != c.actions);
+  }
+}
+
+TEST_CASE("proposition gradients match finite differences near their boundaries",
+          "[arm][tasks][gradient]") {
+  // Every state of seed 0's scripted run where a margin lies within 2 cm of zero: the
+  // gradient against central differences of the margin over each joint, the world copied and
+  // the arm placed (held objects follow). Kinks (a min switching, a grasp starting) are where
+  // the two one-sided differences disagree; those samples are skipped, and counted.
+  for (const task& t : all_tasks()) {
+    std::mt19937_64 engine(0);
+    world w(t.make_scene(engine));
+    std::vector<int> checked(t.propositions.size(), 0), kinks(t.propositions.size(), 0);
+    std::vector<double> worst(t.propositions.size(), 0);
+    const double h = 1e-6;
+    const auto probe = [&](const world& s) {
+      const margin_context c(s);
+      for (std::size_t k = 0; k < t.propositions.size(); ++k) {
+        if (checked[k] >= 12) continue;
+        const margin m = t.propositions[k].evaluate(c);
+        if (std::abs(m.value) > 0.02 || m.gradient.norm() < 1e-9) continue;
+        ++checked[k];
+        for (std::size_t i = 0; i < s.arms(); ++i)
+          for (int j = 0; j < 7; ++j) {
+            const auto at = [&](double d) {
+              world copy = s;
+              joint_vector q = s.arm(i).q;
+              q[j] += d;
+              copy.place_arm(i, q);
+              return t.propositions[k].evaluate(margin_context(copy)).value;
+            };
+            const double up = at(h), down = at(-h);
+            const double forward = (up - m.value) / h, backward = (m.value - down) / h;
+            if (std::abs(forward - backward) > 1e-3) {
+              ++kinks[k];
+              continue;
+            }
+            const double g = m.gradient[Eigen::Index(7 * i) + j];
+            const double fd = (up - down) / (2 * h);
+            worst[k] = std::max(worst[k], std::abs(fd - g));
+          }
+      }
+    };
+    probe(w);
+    script_options o;
+    o.max_steps = t.max_steps;
+    executor x(w, o, [&](const world& s, std::span<const double>) { probe(s); });
+    for (script_step& s : t.solution()) s.run(x);
+    int total = 0;
+    for (int n : checked) total += n;
+    INFO(t.name);
+    CHECK(total > 0);  // some proposition depends on the joints near its boundary
+    for (std::size_t k = 0; k < t.propositions.size(); ++k) {
+      INFO(t.name << " " << t.propositions[k].name << ": " << checked[k] << " states, " << kinks[k]
+                  << " kinks");
+      CHECK(worst[k] < 1e-5);
+      CHECK(kinks[k] <= 7 * int(w.arms()) * checked[k] / 4);
+    }
+  }
+}
