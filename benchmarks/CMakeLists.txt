@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 # (AVX2/AVX-512 where present), as a user's release build of their own program would be.
 option(LTLDIFF_BENCH_NATIVE "Compile the benchmarks with -march=native" ON)
 
-foreach(name eval robustness dfa ref_ddpm arm)
+foreach(name eval robustness dfa ref_ddpm arm world)
   add_executable(bench_${name} ${name}.cpp)
   target_link_libraries(bench_${name} PRIVATE ltldiff::ltldiff benchmark::benchmark ltldiff_strict)
   target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -1,5 +1,6 @@
 // ltldiff/arm.hpp — the arm module: serial-chain kinematics (modified DH), the Panda preset,
-// inverse kinematics, convex proxies and collision queries (FCL), and the kinematic world.
+// inverse kinematics, convex proxies and collision queries (FCL), the kinematic world, margins
+// with joint gradients, scripted motion, the eleven RoboFactory tasks, and SVG views.
 #pragma once
 
 #include "ltldiff/arm/arm_model.hpp"
@@ -9,7 +10,11 @@
 #include "ltldiff/arm/fwd.hpp"
 #include "ltldiff/arm/ik.hpp"
 #include "ltldiff/arm/kinematics.hpp"
+#include "ltldiff/arm/margin.hpp"
 #include "ltldiff/arm/panda.hpp"
+#include "ltldiff/arm/script.hpp"
 #include "ltldiff/arm/shape.hpp"
 #include "ltldiff/arm/svg.hpp"
+#include "ltldiff/arm/task.hpp"
+#include "ltldiff/arm/tasks.hpp"
 #include "ltldiff/arm/world.hpp"

@@ -13,6 +13,8 @@
 //   format_error       the content of a model or tensor file: malformed safetensors, missing
 //                      or bad metadata, a stored tensor or architecture that is not what the
 //                      caller asked for
+//   plan_error         (arm/script.hpp) a scripted move with no IK solution for a waypoint
+//   step_limit         (arm/script.hpp) a scripted run that reached its step cap
 #pragma once
 
 #include <concepts>

@@ -79,23 +79,24 @@ TEST_CASE("same seed, same scene and episode; different seeds, different scenes"
 
 TEST_CASE("proposition gradients match finite differences near their boundaries",
           "[arm][tasks][gradient]") {
-  // Every state of seed 0's scripted run where a margin lies within 2 cm of zero: the
-  // gradient against central differences of the margin over each joint, the world copied and
-  // the arm placed (held objects follow). Kinks (a min switching, a grasp starting) are where
-  // the two one-sided differences disagree; those samples are skipped, and counted.
+  // Every state of seed 0's scripted run where a margin lies within 2 cm of zero (up to 12 per
+  // proposition): the gradient against differences of the margin over each joint, the world
+  // copied and the arm placed (held objects follow). Where the margin is smooth (the two
+  // one-sided differences agree) the gradient equals the central difference; at a kink (a min
+  // switching, a width measured straight across a face) it lies between the one-sided ones.
   for (const task& t : all_tasks()) {
     std::mt19937_64 engine(0);
     world w(t.make_scene(engine));
-    std::vector<int> checked(t.propositions.size(), 0), kinks(t.propositions.size(), 0);
+    std::vector<int> states(t.propositions.size(), 0), smooth(states), kinks(states);
     std::vector<double> worst(t.propositions.size(), 0);
     const double h = 1e-6;
     const auto probe = [&](const world& s) {
       const margin_context c(s);
       for (std::size_t k = 0; k < t.propositions.size(); ++k) {
-        if (checked[k] >= 12) continue;
+        if (states[k] >= 12) continue;
         const margin m = t.propositions[k].evaluate(c);
         if (std::abs(m.value) > 0.02 || m.gradient.norm() < 1e-9) continue;
-        ++checked[k];
+        ++states[k];
         for (std::size_t i = 0; i < s.arms(); ++i)
           for (int j = 0; j < 7; ++j) {
             const auto at = [&](double d) {
@@ -105,15 +106,18 @@ TEST_CASE("proposition gradients match finite differences near their boundaries"
               copy.place_arm(i, q);
               return t.propositions[k].evaluate(margin_context(copy)).value;
             };
-            const double up = at(h), down = at(-h);
-            const double forward = (up - m.value) / h, backward = (m.value - down) / h;
-            if (std::abs(forward - backward) > 1e-3) {
-              ++kinks[k];
-              continue;
-            }
+            const double forward = (at(h) - m.value) / h, backward = (m.value - at(-h)) / h;
             const double g = m.gradient[Eigen::Index(7 * i) + j];
-            const double fd = (up - down) / (2 * h);
-            worst[k] = std::max(worst[k], std::abs(fd - g));
+            double error = 0;
+            if (std::abs(forward - backward) > 1e-4) {
+              ++kinks[k];
+              error = std::max(
+                  0.0, std::max(std::min(forward, backward) - g, g - std::max(forward, backward)));
+            } else {
+              ++smooth[k];
+              error = std::abs((forward + backward) / 2 - g);
+            }
+            worst[k] = std::max(worst[k], error);
           }
       }
     };
@@ -123,14 +127,48 @@ TEST_CASE("proposition gradients match finite differences near their boundaries"
     executor x(w, o, [&](const world& s, std::span<const double>) { probe(s); });
     for (script_step& s : t.solution()) s.run(x);
     int total = 0;
-    for (int n : checked) total += n;
+    for (int n : smooth) total += n;
     INFO(t.name);
-    CHECK(total > 0);  // some proposition depends on the joints near its boundary
+    CHECK(total > 0);  // some proposition depends smoothly on the joints near its boundary
     for (std::size_t k = 0; k < t.propositions.size(); ++k) {
-      INFO(t.name << " " << t.propositions[k].name << ": " << checked[k] << " states, " << kinks[k]
-                  << " kinks");
+      INFO(t.name << " " << t.propositions[k].name << ": " << states[k] << " states, " << smooth[k]
+                  << " smooth and " << kinks[k] << " kinked joint differences");
       CHECK(worst[k] < 1e-5);
-      CHECK(kinks[k] <= 7 * int(w.arms()) * checked[k] / 4);
     }
+  }
+}
+
+TEST_CASE("a script with a primitive dropped or two swapped is reported violated",
+          "[arm][tasks][script]") {
+  // Per task, seed 0: the index of a step whose removal, and of a step whose exchange with the
+  // next, breaks the order the formula asks for (the unedited run satisfies it, tested above).
+  struct edits {
+    const char* task;
+    long drop, swap;
+  };
+  const edits table[] = {
+      {"pick_meat", 2, 2},
+      {"stack_cube", 2, 4},
+      {"strike_cube", 5, 4},
+      {"lift_barrier", 2, 2},
+      {"pass_shoe", 9, 8},
+      {"place_food", 5, 4},
+      {"two_robots_stack_cube", 8, 7},
+      {"camera_alignment", 4, 3},
+      {"three_robots_stack_cube", 10, 10},
+      {"take_photo", 7, 6},
+      {"long_pipeline_delivery", 23, 26},
+  };
+  CHECK(std::size(table) == all_tasks().size());
+  for (const edits& e : table) {
+    const task& t = find_task(e.task);
+    INFO(t.name << ": drop " << e.drop << " (" << t.solution()[std::size_t(e.drop)].name
+                << "), swap " << e.swap << " (" << t.solution()[std::size_t(e.swap)].name << ")");
+    REQUIRE(run_script(t, 0).satisfied);
+    const episode dropped = run_script(t, 0, {.drop = e.drop});
+    const episode swapped = run_script(t, 0, {.swap = e.swap});
+    CHECK_FALSE(dropped.satisfied);
+    CHECK_FALSE(swapped.satisfied);
+    CHECK(dropped.steps < run_script(t, 0).steps);  // the step was really left out
   }
 }

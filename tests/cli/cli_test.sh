@@ -248,6 +248,33 @@ expect arm-zero-quaternion 2 '' 'ltldiff arm: <stdin>:1: quaternion of zero norm
 expect arm-missing-file 2 '' "cannot open joint file '$tmp/none.txt'" -- "$bin" arm fk "$tmp/none.txt"
 expect arm-unknown-sub 2 '' "unknown sub-command 'fx' (fk or ik)" -- "$bin" arm fx
 
+# task: the arm world's tasks. Every task of data/specs is listed, and runs its script.
+for spec in "$data"/specs/*.json; do
+  name=$(basename "$spec" .json)
+  expect_match "task-list-$name" 0 "^$name +[1-4] +[0-9]+ " -- "$bin" task list
+  expect_match "task-run-$name" 0 "^$name seed 3: [0-9]+ steps, success, formula satisfied" -- \
+    "$bin" task run "$name" --seed 3
+done
+expect_match task-show-formula 0 '^formula \(read\): +G\(!p3 -> !p3 U p1\) & G\(p1 -> WX F p2\)' -- \
+  "$bin" task show pick_meat
+expect_match task-show-proposition 0 '^  p2  meat lifted: ' -- "$bin" task show pick_meat
+expect_match task-run-json 0 '^\{"task": "pick_meat", "seed": 5, "steps": [0-9]+, "success": true, "satisfied": true, "collisions": 0, ' -- \
+  "$bin" task run pick_meat --seed 5 --json
+expect_match task-run-files 0 "^\\{\"task\": \"pick_meat\", \"seed\": 0, " -- "$bin" task run pick_meat --svg "$tmp/run.svg" --csv "$tmp/run.csv" --json
+expect task-run-svg 0 '</svg>' '' -- tail -n 1 "$tmp/run.svg"
+expect task-run-csv-header 0 'p1,p2,p3' '' -- head -n 1 "$tmp/run.csv"
+# One row per state: the start and every step; the last has the meat grasped, lifted and high.
+expect task-run-csv-last 0 '1,1,1' '' -- tail -n 1 "$tmp/run.csv"
+steps=$("$bin" task run pick_meat --json | sed 's/.*"steps": \([0-9]*\).*/\1/')
+expect task-run-csv-rows 0 "$((steps + 2))" '' -- bash -c "wc -l < '$tmp/run.csv'"
+expect task-unknown 2 '' "no task 'pick_fish' (tasks: pick_meat" -- "$bin" task run pick_fish
+expect task-bad-seed 2 '' "--seed must be a whole number, not '-3'" -- "$bin" task run pick_meat --seed -3
+expect task-no-name 2 '' "'task run' needs a task name" -- "$bin" task run
+expect task-list-extra 2 '' "'task list' takes no task name" -- "$bin" task list pick_meat
+expect task-show-option 2 '' "are options of 'task run', not 'task show'" -- "$bin" task show pick_meat --json
+expect task-unwritable 2 '' "cannot write SVG file '$tmp/none/x.svg'" -- \
+  "$bin" task run pick_meat --svg "$tmp/none/x.svg"
+
 if ((failures)); then
   echo "$failures CLI check(s) failed"
   exit 1

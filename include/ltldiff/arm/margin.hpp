@@ -34,6 +34,35 @@ struct tracked_point {
   Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian;
 };
 
+namespace detail {
+
+// [r]×: the matrix of r × ·.
+[[nodiscard]] inline Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
+  Eigen::Matrix3d m;
+  m << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return m;
+}
+
+// A shape's half extents along its own axes.
+[[nodiscard]] inline Eigen::Vector3d half_extents(const shape& s) {
+  switch (s.kind) {
+    case shape_kind::box:
+      return s.size / 2;
+    case shape_kind::cylinder:
+      return {s.radius, s.radius, s.length / 2};
+    case shape_kind::capsule:
+      return {s.radius, s.radius, s.length / 2 + s.radius};
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+// Agent i's seven columns of a tracked point's Jacobian.
+[[nodiscard]] inline auto agent_columns(tracked_point& p, std::size_t i) {
+  return p.jacobian.middleCols<panda_dof>(panda_dof * Eigen::Index(i));
+}
+
+}  // namespace detail
+
 // The Jacobians of one world state, computed once and shared by every predicate on it.
 class margin_context {
  public:
@@ -64,32 +93,51 @@ class margin_context {
   // Agent i's TCP.
   [[nodiscard]] tracked_point tcp(std::size_t i) const {
     tracked_point p = fixed(world_->arm(i).tcp.translation);
-    p.jacobian.middleCols<panda_dof>(panda_dof * Eigen::Index(i)) = jacobians_[i].topRows<3>();
+    detail::agent_columns(p, i) = jacobians_[i].topRows<3>();
     return p;
   }
 
-  // A point given in the object's frame (its origin by default). While the object is carried
-  // it moves rigidly with its holders' TCPs (their mean, for two): each holder contributes
-  // J_v − [x − p_tcp]× J_ω; otherwise it does not depend on the joints.
+  // A point given in the object's frame (its origin by default), moving as world::carry moves
+  // a carried object: its origin is the mean of the origins its holders imply (each holder
+  // moves it by its share, about that holder's implied origin) and its rotation is the first
+  // holder's (only that hand turns the point about the origin). For one holder this is the
+  // rigid-body J_v − [x − p_tcp]× J_ω. An object not carried does not depend on the joints.
   [[nodiscard]] tracked_point object_point(
       std::size_t j, const Eigen::Vector3d& local = Eigen::Vector3d::Zero()) const {
     const object_state& o = world_->object(j);
     tracked_point p = fixed(o.pose.apply(local));
-    if (int(o.holders.size()) < world_->object_spec_of(j).holders_needed) return p;
+    if (o.holders.empty() || int(o.holders.size()) < world_->object_spec_of(j).holders_needed)
+      return p;
     const double share = 1.0 / double(o.holders.size());
-    for (const grasp& g : o.holders)
-      p.jacobian.middleCols<panda_dof>(panda_dof * Eigen::Index(g.arm)) +=
-          share * point_jacobian(g.arm, p.value);
+    for (const grasp& g : o.holders) {
+      const Eigen::Vector3d origin = (world_->arm(g.arm).tcp * g.object_in_tcp).translation;
+      detail::agent_columns(p, g.arm) += share * point_jacobian(g.arm, origin);
+    }
+    const std::size_t first = o.holders.front().arm;
+    detail::agent_columns(p, first) -=
+        detail::skew(o.pose.rotation * local) * jacobians_[first].bottomRows<3>();
     return p;
   }
 
-  // ∂x/∂q_i of a point x fixed to agent i's TCP frame.
+  // The angular velocity of agent i's TCP frame, and of object j's frame (its first holder's
+  // while carried, else zero), as 3 × (7 · agents) Jacobians.
+  [[nodiscard]] Eigen::Matrix<double, 3, Eigen::Dynamic> tcp_angular(std::size_t i) const {
+    tracked_point p = fixed(Eigen::Vector3d::Zero());
+    detail::agent_columns(p, i) = jacobians_[i].bottomRows<3>();
+    return p.jacobian;
+  }
+  [[nodiscard]] Eigen::Matrix<double, 3, Eigen::Dynamic> object_angular(std::size_t j) const {
+    const object_state& o = world_->object(j);
+    if (o.holders.empty() || int(o.holders.size()) < world_->object_spec_of(j).holders_needed)
+      return Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, joints());
+    return tcp_angular(o.holders.front().arm);
+  }
+
+  // ∂x/∂q_i of a point x fixed to agent i's TCP frame: J_v − [x − p_tcp]× J_ω.
   [[nodiscard]] Eigen::Matrix<double, 3, panda_dof> point_jacobian(std::size_t i,
                                                                    const Eigen::Vector3d& x) const {
-    const Eigen::Vector3d r = x - world_->arm(i).tcp.translation;
-    Eigen::Matrix3d cross;
-    cross << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-    return jacobians_[i].topRows<3>() - cross * jacobians_[i].bottomRows<3>();
+    return jacobians_[i].topRows<3>() -
+           detail::skew(x - world_->arm(i).tcp.translation) * jacobians_[i].bottomRows<3>();
   }
 
  private:
@@ -143,6 +191,15 @@ class margin_context {
 
 [[nodiscard]] inline margin abs(const margin& a) {
   return a.value < 0 ? -a : a;
+}
+
+// a − b as a tracked vector, and a · b.
+[[nodiscard]] inline tracked_point operator-(const tracked_point& a, const tracked_point& b) {
+  return {a.value - b.value, a.jacobian - b.jacobian};
+}
+[[nodiscard]] inline margin dot(const tracked_point& a, const tracked_point& b) {
+  return {a.value.dot(b.value),
+          a.value.transpose() * b.jacobian + b.value.transpose() * a.jacobian};
 }
 
 // One coordinate of a point (0 x, 1 y, 2 z).
@@ -220,10 +277,11 @@ class margin_context {
 // - held: min(2 · release_slack − (opening − grasped width), slip_distance − drift), where the
 //   drift is how far the grasp point has moved from where it holds (0 while carried): it
 //   reaches zero where the fingers open far enough to let go, or the grasp slips;
-// - not held: −max(d − grasp_margin, opening − width, 0), with d the TCP's signed distance to
-//   the nearest of the object's shapes and width that shape's width along the closing axis:
-//   how far the TCP and the fingers are from closing on it, and at least 1 µm, so the sign is
-//   exactly the verdict (−1e-6 on the attach boundary itself).
+// - not held: −max(d − grasp_margin, opening − width, 1e-6), with d the TCP's signed distance
+//   to the nearest of the object's shapes and width that shape's width across the closing
+//   axis: how far the TCP and the fingers are from closing on it, and at least 1 µm, so the
+//   sign is exactly the verdict. Both the TCP and the object may move (another agent may carry
+//   it): the gradient reaches every agent involved.
 [[nodiscard]] inline margin grasp_margin(const margin_context& c, std::size_t i, std::size_t j) {
   const world& w = c.state();
   const world_options& opt = w.options();
@@ -239,19 +297,35 @@ class margin_context {
     const margin drift = distance(implied, c.object_point(j));
     return min(open, opt.slip_distance - drift);
   }
+  // Both sides move: the TCP with agent i, the object with its holders (another agent may be
+  // carrying it). The TCP relative to the object's material point under it, and the closing
+  // axis y relative to the object's frame, carry both.
   const object_spec& spec = w.object_spec_of(j);
-  const tracked_point tcp = c.tcp(i);
+  const frame<>& object_pose = w.object(j).pose;
+  tracked_point tcp = c.tcp(i);
+  tcp.jacobian -= c.object_point(j, object_pose.inverse().apply(tcp.value)).jacobian;
+  const Eigen::Vector3d y = a.tcp.rotation.col(1);
+  // dy = (ω_tcp − ω_object) × y = −[y]× (Ω_tcp − Ω_object) dq
+  const Eigen::Matrix<double, 3, Eigen::Dynamic> dy =
+      -detail::skew(y) * (c.tcp_angular(i) - c.object_angular(j));
   margin best = c.constant(std::numeric_limits<double>::infinity());
-  double width = 0;
+  margin width = c.constant(0);
   for (const shape& s : spec.shapes) {
-    const frame<> pose = w.object(j).pose * s.pose;
+    const frame<> pose = object_pose * s.pose;
     const margin d = signed_distance(s, pose, tcp);
     if (d.value < best.value) {
       best = d;
-      width = 2 * half_extent(s, pose, a.tcp.rotation.col(1));
+      // The shape's width across the closing axis u (in its axes), 2 Σ h_k u_k² over its half
+      // extents h along its own axes: the exact width when the fingers close straight across
+      // a face, and smooth in between (the support width, which the attach test uses, has a
+      // kink exactly there). Only the margin's size depends on it, never its sign.
+      const Eigen::Vector3d u = pose.rotation.transpose() * y;
+      const Eigen::Vector3d h = detail::half_extents(s);
+      width = {2 * h.dot(u.cwiseAbs2()),
+               4 * h.cwiseProduct(u).transpose() * pose.rotation.transpose() * dy};
     }
   }
-  return -max(max(best - opt.grasp_margin, c.constant(opening - width)), c.constant(1e-6));
+  return -max(max(best - opt.grasp_margin, opening - width), c.constant(1e-6));
 }
 
 }  // namespace ltldiff::arm

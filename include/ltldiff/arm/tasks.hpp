@@ -10,8 +10,18 @@
 #include "ltldiff/arm/task.hpp"
 #include "ltldiff/arm/tasks/pick_meat.hpp"
 // group A: the cube tasks
+#include "ltldiff/arm/tasks/stack_cube.hpp"
+#include "ltldiff/arm/tasks/strike_cube.hpp"
+#include "ltldiff/arm/tasks/three_robots_stack_cube.hpp"
+#include "ltldiff/arm/tasks/two_robots_stack_cube.hpp"
 // group B: barrier, shoes and food
+#include "ltldiff/arm/tasks/lift_barrier.hpp"
+#include "ltldiff/arm/tasks/long_pipeline_delivery.hpp"
+#include "ltldiff/arm/tasks/pass_shoe.hpp"
+#include "ltldiff/arm/tasks/place_food.hpp"
 // group C: the camera tasks
+#include "ltldiff/arm/tasks/camera_alignment.hpp"
+#include "ltldiff/arm/tasks/take_photo.hpp"
 #include "ltldiff/error.hpp"
 
 namespace ltldiff::arm {
@@ -22,8 +32,18 @@ namespace ltldiff::arm {
     std::vector<task> v{
         tasks::pick_meat(),
         // group A entries
+        tasks::stack_cube(),
+        tasks::strike_cube(),
+        tasks::two_robots_stack_cube(),
+        tasks::three_robots_stack_cube(),
         // group B entries
+        tasks::lift_barrier(),
+        tasks::pass_shoe(),
+        tasks::place_food(),
+        tasks::long_pipeline_delivery(),
         // group C entries
+        tasks::camera_alignment(),
+        tasks::take_photo(),
     };
     constexpr std::string_view order[] = {"pick_meat",
                                           "stack_cube",

@@ -393,8 +393,9 @@ class world {
       if (scene_.objects[j].fixed) continue;
       std::size_t k = 0;
       const double w = bracketed_width(i, j, k);
-      // It must have fitted between the fingers before they closed onto it.
-      if (w <= 0 || w > 2 * previous_finger_[i] || a.finger > w / 2) continue;
+      // It must have been clear of the fingers before they closed onto it (so a grasp that
+      // slipped is not taken again by fingers still closed on the object's width).
+      if (w <= 0 || w >= 2 * previous_finger_[i] || a.finger > w / 2) continue;
       const double d = (objects_[j].pose.translation - a.tcp.translation).norm();
       if (d < best_distance) best = j, best_width = w, best_distance = d;
     }

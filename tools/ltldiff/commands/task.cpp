@@ -2,6 +2,7 @@
 // scripted solution (steps, success, the LTLf verdict of the proposition trace, collisions).
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -45,6 +46,13 @@ std::string json_string(std::string_view s) {
   return out + '"';
 }
 
+// Metres and radians to the millimetre for people to read.
+std::string fixed3(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", v == 0 ? 0.0 : v);
+  return buffer;
+}
+
 int run_list() {
   std::vector<std::vector<std::string>> rows{{"name", "agents", "max steps", "title"}};
   for (const arm::task& t : arm::all_tasks())
@@ -70,20 +78,19 @@ int run_show(const arm::task& t) {
                     " steps of 0.05 s\n\nagents (base x, y, yaw):\n";
   for (std::size_t i = 0; i < w.arms(); ++i) {
     const arm::arm_base& b = w.scene_spec().arms[i];
-    out += "  " + arm::world::agent_name(i) + "  " + format_number(b.x) + ", " +
-           format_number(b.y) + ", " + format_number(b.yaw) + " rad\n";
+    out += "  " + arm::world::agent_name(i) + "  " + fixed3(b.x) + ", " + fixed3(b.y) + ", " +
+           fixed3(b.yaw) + " rad\n";
   }
   out += "objects (seed 0):\n";
   for (std::size_t j = 0; j < w.objects(); ++j) {
     const arm::object_spec& o = w.object_spec_of(j);
     const Eigen::Vector3d p = w.object(j).pose.translation;
-    out += "  " + o.name + "  at " + format_number(p.x()) + ", " + format_number(p.y()) + ", " +
-           format_number(p.z()) + (o.fixed ? "  fixed" : "") +
-           (o.holders_needed == 2 ? "  two-handed" : "") + "\n";
+    out += "  " + o.name + "  at " + fixed3(p.x()) + ", " + fixed3(p.y()) + ", " + fixed3(p.z()) +
+           (o.fixed ? "  fixed" : "") + (o.holders_needed == 2 ? "  two-handed" : "") + "\n";
   }
   for (const arm::goal_disc& g : w.goals())
-    out += "  goal " + g.name + "  at " + format_number(g.centre.x()) + ", " +
-           format_number(g.centre.y()) + ", radius " + format_number(g.radius) + "\n";
+    out += "  goal " + g.name + "  at " + fixed3(g.centre.x()) + ", " + fixed3(g.centre.y()) +
+           ", radius " + fixed3(g.radius) + "\n";
   out += "\npropositions:\n";
   for (const arm::proposition& p : t.propositions)
     out += "  " + p.name + "  " + p.text + ": " + p.definition + "\n";

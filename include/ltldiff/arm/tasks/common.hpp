@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "ltldiff/arm/detail/uniform.hpp"
 #include "ltldiff/arm/frame.hpp"
@@ -92,7 +93,8 @@ inline constexpr double degree = pi / 180;
 // RoboFactory's "X on Y" for cubes of half-size 0.02 (robofactory-tasks.md, summary):
 // ‖xy(X − Y)‖ ≤ 0.02·√2 + 0.005 and |z_X − z_Y − 0.04| ≤ 0.005, as the smaller margin.
 inline constexpr double on_top_xy = 0.02 * std::numbers::sqrt2 + 0.005;
-[[nodiscard]] inline margin on_top_xy_margin(const margin_context& c, std::size_t x, std::size_t y) {
+[[nodiscard]] inline margin on_top_xy_margin(const margin_context& c, std::size_t x,
+                                             std::size_t y) {
   return xy_within(c.object_point(x), c.object_point(y), on_top_xy);
 }
 [[nodiscard]] inline margin on_top_z_margin(const margin_context& c, std::size_t x, std::size_t y) {
@@ -108,6 +110,19 @@ inline constexpr double on_top_xy = 0.02 * std::numbers::sqrt2 + 0.005;
 }
 [[nodiscard]] inline double xy_distance(const world& w, std::size_t j, const Eigen::Vector2d& p) {
   return (w.object(j).pose.translation.head<2>() - p).norm();
+}
+// Object j's tilt — the angle (rad) between its local z axis and world z — below `angle`, as
+// angle − tilt: tilt = atan2(‖xy(u − o)‖, z(u − o)) for its origin o and the point u one metre
+// up its local z, so the gradient follows the holders' joints while it is
+// carried (zero while it rests). Like abs, it has a kink at zero tilt.
+[[nodiscard]] inline margin tilt_below(const margin_context& c, std::size_t j, double angle) {
+  const tracked_point o = c.object_point(j), u = c.object_point(j, Eigen::Vector3d::UnitZ());
+  const margin s = xy_distance(u, o);                       // sin(tilt)
+  const margin k = coordinate(u, 2) - coordinate(o, 2);     // cos(tilt)
+  const double r2 = s.value * s.value + k.value * k.value;  // 1, up to rounding
+  const margin tilt{std::atan2(s.value, k.value),
+                    (k.value * s.gradient - s.value * k.gradient) / r2};
+  return angle - tilt;
 }
 
 // ---- scripted solutions ---------------------------------------------------------------------
@@ -169,5 +184,35 @@ class pose_memory {
  private:
   std::map<std::size_t, frame<>> poses_;
 };
+
+// The TCP pose f turned by `angle` (rad) about the horizontal axis through its origin across the
+// line from the agent's base, so that its approach axis (TCP z) leans away from the base. For a
+// top-down pose the wrist, 0.21 m up the approach axis, draws back toward the base, and the TCP
+// reaches about 0.21 · sin(angle) further out than top-down: for targets at the edge of reach.
+[[nodiscard]] inline frame<> leaning_out(const world& w, std::size_t agent, frame<> f,
+                                         double angle) {
+  Eigen::Vector3d out = f.translation - w.arm(agent).base.translation;
+  out.z() = 0;
+  if (out.norm() == 0) return f;
+  const Eigen::Vector3d axis = Eigen::Vector3d(0, 0, -1).cross(out.normalized());
+  f.rotation = Eigen::AngleAxisd(angle, axis).toRotationMatrix() * f.rotation;
+  return f;
+}
+
+// Makes the first of the candidate moves that plans — RoboFactory's solutions try variants of a
+// pose (yaws about the functional axis, an extra grasp yaw) and keep the first plannable one.
+// A candidate that does not plan leaves the world untouched (executor::move plans before it
+// moves); if none plans, the last one's plan_error propagates.
+inline void move_first_plannable(executor& x,
+                                 const std::vector<std::vector<tcp_target>>& candidates) {
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    try {
+      x.move(candidates[k]);
+      return;
+    } catch (const plan_error&) {
+      if (k + 1 == candidates.size()) throw;
+    }
+  }
+}
 
 }  // namespace ltldiff::arm::tasks

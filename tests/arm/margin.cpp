@@ -1,0 +1,125 @@
+#include "ltldiff/arm/margin.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "world_driver.hpp"
+
+using namespace ltldiff::arm;
+using namespace ltldiff::arm::test;
+
+namespace {
+
+// Central differences of f(world) over every joint of every arm, the world copied and each arm
+// placed (carried objects follow), against the analytic gradient.
+template <class F>
+double worst_gradient_error(const world& w, F f, const Eigen::RowVectorXd& gradient) {
+  const double h = 1e-6;
+  double worst = 0;
+  for (std::size_t i = 0; i < w.arms(); ++i)
+    for (int k = 0; k < 7; ++k) {
+      const auto at = [&](double d) {
+        world copy = w;
+        joint_vector q = w.arm(i).q;
+        q[k] += d;
+        copy.place_arm(i, q);
+        return f(copy);
+      };
+      const double fd = (at(h) - at(-h)) / (2 * h);
+      worst = std::max(worst, std::abs(fd - gradient[Eigen::Index(7 * i) + k]));
+    }
+  return worst;
+}
+
+const double pi = std::numbers::pi;
+
+// Two arms facing each other across y, as in LiftBarrier.
+std::vector<arm_base> facing() {
+  return {{0, -0.75, pi / 2, panda_rest_pose()}, {0, 0.75, -pi / 2, panda_rest_pose()}};
+}
+
+}  // namespace
+
+TEST_CASE("points of a two-handed object move as the world carries it", "[arm][margin]") {
+  object_spec bar{"bar",
+                  {shape::box(0.5, 0.04, 0.1)},
+                  frame<>::offset(0, 0, 0.05) * frame<>::rotation_z(pi / 2)};
+  bar.holders_needed = 2;
+  world w(scene{facing(), {bar}, {}});
+  const Vector3d end0(0, -0.2, 0.07), end1(0, 0.2, 0.07), up(0, 0, 0.15);
+  drive(w, {reach(w, 0, end0), reach(w, 1, end1)}, {1, 1});
+  drive(w, {reach(w, 0, end0), reach(w, 1, end1)}, {-1, -1}, 20);
+  // Lifted a little unevenly, so the bar is tilted and both hands turn it.
+  move_linear(w, {end0 + up, end1 + up + Vector3d(0, 0, 0.01)}, {-1, -1});
+  REQUIRE(w.object(0).holders.size() == 2);
+  const Vector3d local(0.2, 0.01, 0.05);
+  const tracked_point p = margin_context(w).object_point(0, local);
+  CHECK(p.jacobian.leftCols<7>().norm() > 0.1);
+  CHECK(p.jacobian.rightCols<7>().norm() > 0.1);
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto coordinate_of = [&](const world& s) { return s.object(0).pose.apply(local)[axis]; };
+    CHECK(worst_gradient_error(w, coordinate_of, p.jacobian.row(axis)) < 1e-6);
+  }
+}
+
+TEST_CASE("the grasp margin's gradient through the TCP, the closing axis and a carrier",
+          "[arm][margin]") {
+  // Arm 1 carries a block in the air; arm 0's open gripper is 5 cm beside it (the distance
+  // term) and then around it (the width term: the block is turned and not square, so its width
+  // across the closing axis changes as either hand turns). Both wrists are tilted off top-down.
+  const object_spec cube{"block",
+                         {shape::box(0.03, 0.05, 0.04)},
+                         frame<>::offset(0, 0.1, 0.02) * frame<>::rotation_z(0.3)};
+  world w(scene{facing(), {cube}, {}});
+  drive(w, {w.arm(0).q, reach(w, 1, Vector3d(0, 0.1, 0.02))}, {1, 1});
+  drive(w, {w.arm(0).q, reach(w, 1, Vector3d(0, 0.1, 0.02))}, {1, -1}, 20);
+  REQUIRE(w.holds(1, 0));
+  move_linear(w, {w.arm(0).tcp.translation, Vector3d(0, 0.02, 0.2)}, {1, -1});
+  joint_vector tilted = w.arm(1).q;
+  tilted[4] += 0.1;
+  w.place_arm(1, tilted);
+  REQUIRE(w.holds(1, 0));
+  const auto grasp_of_arm0 = [](const world& s) {
+    return grasp_margin(margin_context(s), 0, 0).value;
+  };
+  for (const double gap : {0.05, 0.0}) {
+    world v = w;
+    joint_vector q = reach(v, 0, v.object(0).pose.translation + Vector3d(0, -gap, 0.005));
+    q[4] += 0.08;
+    v.place_arm(0, q);
+    REQUIRE_FALSE(v.holds(0, 0));
+    const margin m = grasp_margin(margin_context(v), 0, 0);
+    INFO("gap " << gap << ", margin " << m.value);
+    CHECK(m.value < 0);
+    CHECK(m.gradient.leftCols<7>().norm() > 1e-3);
+    CHECK(m.gradient.rightCols<7>().norm() > 1e-3);  // the carrier moves the cube
+    CHECK(worst_gradient_error(v, grasp_of_arm0, m.gradient) < 1e-6);
+  }
+  // Held: the grasp's drift is 0 while carried rigidly, so the margin is the release slack.
+  const margin held = grasp_margin(margin_context(w), 1, 0);
+  CHECK(held.value == Approx(2 * w.options().release_slack));
+  CHECK(held.gradient.norm() == 0);
+}
+
+TEST_CASE("signed distances to every shape kind, with gradients", "[arm][margin]") {
+  world w(scene{{front_arm()}, {}, {}});
+  const margin_context c(w);
+  const tracked_point tcp = c.tcp(0);  // at (0, 0, 0.17)
+  const frame<> below = frame<>::offset(0, 0, 0.07) * frame<>::rotation_x(0.4);
+  for (const shape& s :
+       {shape::box(0.1, 0.2, 0.1), shape::cylinder(0.05, 0.1), shape::capsule(0.05, 0.1)}) {
+    const margin d = signed_distance(s, below, tcp);
+    CHECK(d.value > 0);
+    CHECK(d.value < 0.1);
+    const auto distance_of = [&](const world& v) {
+      return signed_distance(s, below, margin_context(v).tcp(0)).value;
+    };
+    CHECK(worst_gradient_error(w, distance_of, d.gradient) < 1e-6);
+  }
+  // Inside: negative, the depth to the nearest face.
+  CHECK(signed_distance(shape::box(0.1, 0.1, 0.1), frame<>::offset(0, 0, 0.18), tcp).value ==
+        Approx(-0.05 + (0.18 - tcp.value.z())));
+}
