@@ -36,7 +36,7 @@ ltldiff_add_tests(diffusion_tests diffusion diffusion/instantiations.cpp diffusi
   diffusion/regressor.cpp diffusion/denoiser.cpp diffusion/ltlmag.cpp diffusion/io.cpp)
 ltldiff_add_tests(arm_tests arm arm/instantiations.cpp arm/frame.cpp arm/chain.cpp
   arm/kinematics.cpp arm/panda.cpp arm/ik.cpp arm/shape.cpp arm/collision.cpp arm/world.cpp
-  arm/svg.cpp arm/margin.cpp)
+  arm/svg.cpp arm/margin.cpp arm/script.cpp)
 ltldiff_add_tests(arm_task_tests arm arm/tasks.cpp)
 
 add_subdirectory(cli)

@@ -123,3 +123,36 @@ TEST_CASE("signed distances to every shape kind, with gradients", "[arm][margin]
   CHECK(signed_distance(shape::box(0.1, 0.1, 0.1), frame<>::offset(0, 0, 0.18), tcp).value ==
         Approx(-0.05 + (0.18 - tcp.value.z())));
 }
+
+TEST_CASE("the held margin crosses zero where a two-handed grasp slips", "[arm][margin]") {
+  object_spec bar{"bar",
+                  {shape::box(0.5, 0.04, 0.1)},
+                  frame<>::offset(0, 0, 0.05) * frame<>::rotation_z(pi / 2)};
+  bar.holders_needed = 2;
+  world w(scene{facing(), {bar}, {}});
+  const Vector3d end0(0, -0.2, 0.07), end1(0, 0.2, 0.07), up(0, 0, 0.2);
+  drive(w, {reach(w, 0, end0), reach(w, 1, end1)}, {1, 1});
+  drive(w, {reach(w, 0, end0), reach(w, 1, end1)}, {-1, -1}, 20);
+  move_linear(w, {end0 + up, end1 + up}, {-1, -1});
+  REQUIRE(w.object(0).holders.size() == 2);
+  // Panda-1's TCP pulled away along y by s: the grasps' implied poses part by s. The margin of
+  // both holds is slip_distance − s (within the release slack's cap) and turns negative exactly
+  // where the world lets the bar go.
+  for (const double s : {0.004, 0.010, 0.019, 0.021}) {
+    world v = w;
+    v.place_arm(1, reach(v, 1, end1 + up + Vector3d(0, s, 0)));
+    const bool held = v.object(0).holders.size() == 2;
+    INFO("pulled " << s);
+    CHECK(held == (s < v.options().slip_distance));
+    if (!held) continue;
+    for (std::size_t i : {0u, 1u}) {
+      const margin m = grasp_margin(margin_context(v), i, 0);
+      CHECK(m.value ==
+            Approx(std::min(2 * v.options().release_slack, v.options().slip_distance - s))
+                .margin(2e-5));
+    }
+    const auto of = [](const world& x) { return grasp_margin(margin_context(x), 1, 0).value; };
+    if (v.options().slip_distance - s < 2 * v.options().release_slack)
+      CHECK(worst_gradient_error(v, of, grasp_margin(margin_context(v), 1, 0).gradient) < 1e-6);
+  }
+}

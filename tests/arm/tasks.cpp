@@ -167,6 +167,8 @@ TEST_CASE("a script with a primitive dropped or two swapped is reported violated
     REQUIRE(run_script(t, 0).satisfied);
     const episode dropped = run_script(t, 0, {.drop = e.drop});
     const episode swapped = run_script(t, 0, {.swap = e.swap});
+    CHECK(dropped.planned);  // a violation, not a plan that failed
+    CHECK(swapped.planned);
     CHECK_FALSE(dropped.satisfied);
     CHECK_FALSE(swapped.satisfied);
     CHECK(dropped.steps < run_script(t, 0).steps);  // the step was really left out

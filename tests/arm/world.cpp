@@ -240,3 +240,63 @@ TEST_CASE("bad actions and scenes are refused with their place", "[arm][world]")
   CHECK_THROWS_WITH(world(scene{{{0, 0, 0, bad}}, {}, {}}), Catch::Contains("panda-0"));
   CHECK_THROWS_WITH(w.object_index("cubeZ"), Catch::Contains("no object 'cubeZ'"));
 }
+
+TEST_CASE("a copied world answers collision queries for itself", "[arm][world]") {
+  world a(scene{{front_arm()}, {cube_at("cubeA", 0, 0, 0.02)}, {}});
+  CHECK(a.collisions().empty());  // builds a's FCL model
+  world b = a;
+  // b's arm comes down with a finger through the cube; a's stays.
+  b.place_arm(0, reach(b, 0, Vector3d(0, 0.03, 0.03)));
+  CHECK_FALSE(b.collisions().empty());
+  CHECK(a.collisions().empty());
+  a = b;
+  CHECK_FALSE(a.collisions().empty());
+}
+
+TEST_CASE("a grasp turned too far from its partner slips", "[arm][world]") {
+  object_spec barrier{"barrier", {shape::box(0.04, 0.5, 0.1)}, frame<>::offset(0, 0, 0.05)};
+  barrier.holders_needed = 2;
+  const double pi = std::numbers::pi;
+  // A wide slip distance, so that turning a hand (which also moves the bar's implied centre,
+  // 0.2 m away) slips by the angle first.
+  world_options o;
+  o.slip_distance = 0.05;
+  o.slip_angle = 0.05;
+  world w(scene{{{0, -0.75, pi / 2, panda_rest_pose()}, {0, 0.75, -pi / 2, panda_rest_pose()}},
+                {barrier},
+                {}},
+          o);
+  const Vector3d end0(0, -0.2, 0.07), end1(0, 0.2, 0.07), up(0, 0, 0.2);
+  drive(w, {reach(w, 0, end0), reach(w, 1, end1)}, {1, 1});
+  drive(w, {reach(w, 0, end0), reach(w, 1, end1)}, {-1, -1}, 20);
+  move_linear(w, {end0 + up, end1 + up}, {-1, -1});
+  REQUIRE(w.object(0).holders.size() == 2);
+  // Panda-1's wrist (joint 7, about its TCP axis) turns: its TCP stays, its implied pose turns.
+  joint_vector q = w.arm(1).q;
+  q[6] += 0.04;  // 0.04 rad, the centre 8 mm off: held
+  w.place_arm(1, q);
+  CHECK(w.object(0).holders.size() == 2);
+  q[6] += 0.03;  // 0.07 rad > 0.05, the centre 14 mm off: slips from both hands
+  w.place_arm(1, q);
+  CHECK(w.object(0).holders.empty());
+  CHECK(w.object(0).pose.translation.z() == Approx(0.05));
+}
+
+TEST_CASE("scenes and options out of range are refused by name", "[arm][world]") {
+  world_options o;
+  o.slip_angle = 0;
+  CHECK_THROWS_WITH(world(scene{{front_arm()}, {}, {}}, o), Catch::Contains("slip_angle"));
+  o = {};
+  o.contact_margin = 0.05;
+  CHECK_THROWS_WITH(world(scene{{front_arm()}, {}, {}}, o), Catch::Contains("contact_margin"));
+  object_spec flat{"flat", {shape{}}, frame<>::offset(0, 0, 0)};  // a zero box
+  CHECK_THROWS_WITH(world(scene{{front_arm()}, {flat}, {}}), Catch::Contains("object flat"));
+  object_spec lost = cube_at("cubeA", 0, 0, 0.02);
+  lost.pose.translation.x() = std::nan("");
+  CHECK_THROWS_WITH(world(scene{{front_arm()}, {lost}, {}}), Catch::Contains("object cubeA"));
+  CHECK_THROWS_WITH(world(scene{{front_arm()}, {}, {{"goal", {0, 0}, -1}}}),
+                    Catch::Contains("goal 'goal'"));
+  arm_model<7> model = panda_model();
+  model.parts[1].link = 0;
+  CHECK_THROWS_WITH(world(scene{{front_arm()}, {}, {}}, model), Catch::Contains("shoulder"));
+}

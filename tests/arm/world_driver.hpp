@@ -58,4 +58,10 @@ inline void move_linear(world& w, const std::vector<Vector3d>& to, const std::ve
   drive(w, hold, g, 5);
 }
 
+// f moved by `by` (world), orientation kept.
+inline frame<> shifted_copy(frame<> f, const Vector3d& by) {
+  f.translation += by;
+  return f;
+}
+
 }  // namespace ltldiff::arm::test

@@ -258,14 +258,14 @@ done
 expect_match task-show-formula 0 '^formula \(read\): +G\(!p3 -> !p3 U p1\) & G\(p1 -> WX F p2\)' -- \
   "$bin" task show pick_meat
 expect_match task-show-proposition 0 '^  p2  meat lifted: ' -- "$bin" task show pick_meat
-expect_match task-run-json 0 '^\{"task": "pick_meat", "seed": 5, "steps": [0-9]+, "success": true, "satisfied": true, "collisions": 0, ' -- \
+expect_match task-run-json 0 '^\{"task":"pick_meat","seed":5,"steps":[0-9]+,"success":true,"satisfied":true,"collisions":0,"collision_pairs":\[\],"planned":true,"failure":""\}$' -- \
   "$bin" task run pick_meat --seed 5 --json
-expect_match task-run-files 0 "^\\{\"task\": \"pick_meat\", \"seed\": 0, " -- "$bin" task run pick_meat --svg "$tmp/run.svg" --csv "$tmp/run.csv" --json
+expect_match task-run-files 0 '^\{"task":"pick_meat","seed":0,' -- "$bin" task run pick_meat --svg "$tmp/run.svg" --csv "$tmp/run.csv" --json
 expect task-run-svg 0 '</svg>' '' -- tail -n 1 "$tmp/run.svg"
 expect task-run-csv-header 0 'p1,p2,p3' '' -- head -n 1 "$tmp/run.csv"
 # One row per state: the start and every step; the last has the meat grasped, lifted and high.
 expect task-run-csv-last 0 '1,1,1' '' -- tail -n 1 "$tmp/run.csv"
-steps=$("$bin" task run pick_meat --json | sed 's/.*"steps": \([0-9]*\).*/\1/')
+steps=$("$bin" task run pick_meat --json | sed 's/.*"steps":\([0-9]*\).*/\1/')
 expect task-run-csv-rows 0 "$((steps + 2))" '' -- bash -c "wc -l < '$tmp/run.csv'"
 expect task-unknown 2 '' "no task 'pick_fish' (tasks: pick_meat" -- "$bin" task run pick_fish
 expect task-bad-seed 2 '' "--seed must be a whole number, not '-3'" -- "$bin" task run pick_meat --seed -3

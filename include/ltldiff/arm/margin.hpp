@@ -273,29 +273,71 @@ class margin_context {
   return {value, (pose.rotation * n_local).transpose() * p.jacobian};
 }
 
+namespace detail {
+
+// Where grasp g implies its object to be, as a tracked point (its origin), and as a pose.
+[[nodiscard]] inline tracked_point implied_origin(const margin_context& c, const grasp& g) {
+  const arm_state& a = c.state().arm(g.arm);
+  tracked_point p = c.fixed((a.tcp * g.object_in_tcp).translation);
+  agent_columns(p, g.arm) = c.point_jacobian(g.arm, p.value);
+  return p;
+}
+
+// How far grasp g is from slipping (world::carry): against the pose grasp `reference` implies,
+// or against `rest` (the object's pose) when there is no reference. The smaller of
+// slip_distance − the offset and slip_angle − the turn, the angle scaled to metres by
+// slip_distance / slip_angle; the angle's gradient to first order in the angle.
+[[nodiscard]] inline margin slip_margin(const margin_context& c, const grasp& g,
+                                        const grasp* reference, const frame<>& rest) {
+  const world& w = c.state();
+  const world_options& opt = w.options();
+  const tracked_point here = implied_origin(c, g);
+  const tracked_point there = reference ? implied_origin(c, *reference) : c.fixed(rest.translation);
+  const Eigen::Matrix3d r_here = (w.arm(g.arm).tcp * g.object_in_tcp).rotation;
+  const Eigen::Matrix3d r_there =
+      reference ? (w.arm(reference->arm).tcp * reference->object_in_tcp).rotation : rest.rotation;
+  const Eigen::Vector3d e = rotation_error(r_here, r_there);
+  margin turn = c.constant(e.norm());
+  if (turn.value > 0) {
+    Eigen::Matrix<double, 3, Eigen::Dynamic> omega = c.tcp_angular(g.arm);
+    if (reference) omega -= c.tcp_angular(reference->arm);
+    turn.gradient = (e / turn.value).transpose() * omega;
+  }
+  const double scale = opt.slip_distance / opt.slip_angle;
+  return min(opt.slip_distance - distance(here, there), scale * (opt.slip_angle - turn));
+}
+
+}  // namespace detail
+
 // "Agent i holds object j" as a margin whose sign is world::holds(i, j):
-// - held: min(2 · release_slack − (opening − grasped width), slip_distance − drift), where the
-//   drift is how far the grasp point has moved from where it holds (0 while carried): it
-//   reaches zero where the fingers open far enough to let go, or the grasp slips;
-// - not held: −max(d − grasp_margin, opening − width, 1e-6), with d the TCP's signed distance
-//   to the nearest of the object's shapes and width that shape's width across the closing
-//   axis: how far the TCP and the fingers are from closing on it, and at least 1 µm, so the
-//   sign is exactly the verdict. Both the TCP and the object may move (another agent may carry
+// - held: the smaller of 2 · release_slack − (opening − grasped width), zero where the fingers
+//   open far enough to let go, and the slip margins of world::carry (detail::slip_margin), zero
+//   where the grasp slips; a lone holder of a one-handed object never slips;
+// - not held: −max(d − grasp_margin, opening − width − 2 · release_slack, 1e-6), with d the
+//   TCP's signed distance to the nearest of the object's shapes and width that shape's width
+//   across the closing axis: how far the TCP and the fingers are from closing on it (so the
+//   margin passes through zero where a grasp is let go), and at least 1 µm, so the sign is
+//   exactly the verdict. Both the TCP and the object may move (another agent may carry
 //   it): the gradient reaches every agent involved.
 [[nodiscard]] inline margin grasp_margin(const margin_context& c, std::size_t i, std::size_t j) {
   const world& w = c.state();
   const world_options& opt = w.options();
   const arm_state& a = w.arm(i);
   const double opening = 2 * a.finger;
-  for (const grasp& g : w.object(j).holders) {
+  const object_state& o = w.object(j);
+  for (const grasp& g : o.holders) {
     if (g.arm != i) continue;
     const margin open = c.constant(2 * opt.release_slack - (opening - g.width));
-    tracked_point implied = c.fixed((a.tcp * g.object_in_tcp).translation);
-    implied.jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, c.joints());
-    implied.jacobian.middleCols<panda_dof>(panda_dof * Eigen::Index(i)) =
-        c.point_jacobian(i, implied.value);
-    const margin drift = distance(implied, c.object_point(j));
-    return min(open, opt.slip_distance - drift);
+    // world::carry's slip rule: a waiting two-handed object against each grasp; a carried one
+    // held by several hands, each other hand against the first (which loses it with them).
+    const std::size_t needed = std::size_t(w.object_spec_of(j).holders_needed);
+    if (o.holders.size() < needed) return min(open, detail::slip_margin(c, g, nullptr, o.pose));
+    margin m = open;
+    const grasp& first = o.holders.front();
+    for (const grasp& other : o.holders)
+      if (other.arm != first.arm && (i == first.arm || other.arm == i))
+        m = min(m, detail::slip_margin(c, other, &first, {}));
+    return m;
   }
   // Both sides move: the TCP with agent i, the object with its holders (another agent may be
   // carrying it). The TCP relative to the object's material point under it, and the closing
@@ -325,7 +367,8 @@ class margin_context {
                4 * h.cwiseProduct(u).transpose() * pose.rotation.transpose() * dy};
     }
   }
-  return -max(max(best - opt.grasp_margin, opening - width), c.constant(1e-6));
+  return -max(max(best - opt.grasp_margin, opening - 2 * opt.release_slack - width),
+              c.constant(1e-6));
 }
 
 }  // namespace ltldiff::arm

@@ -77,6 +77,17 @@ struct shape {
   }
 };
 
+// True if the shape keeps the invariant (finite sizes > 0, a finite pose with a rotation):
+// what the factories make; a default-constructed shape (a zero box) does not.
+[[nodiscard]] inline bool valid(const shape& s) {
+  const bool sizes = s.kind == shape_kind::box
+                         ? (s.size.array() > 0).all() && s.size.allFinite()
+                         : s.radius > 0 && s.length > 0 && std::isfinite(s.radius + s.length);
+  const Eigen::Matrix3d& r = s.pose.rotation;
+  return sizes && r.allFinite() && s.pose.translation.allFinite() &&
+         (r.transpose() * r - Eigen::Matrix3d::Identity()).norm() < 1e-6 && r.determinant() > 0;
+}
+
 // Half the shape's width along the unit direction `u` (world), when the shape's own frame is
 // `world` (owner pose · shape pose): its support function h(u) = max over the shape of x·u,
 // measured from its centre.

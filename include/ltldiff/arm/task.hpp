@@ -116,14 +116,12 @@ class episode_recorder {
     }
     e_.tcp_paths.resize(w.arms());
     for (std::size_t i = 0; i < w.arms(); ++i) e_.tcp_paths[i].push_back(w.arm(i).tcp.translation);
-    if (!action.empty()) {
-      e_.actions.emplace_back(action.begin(), action.end());
-      const std::vector<collision_pair> hits = w.collisions();
-      if (!hits.empty()) ++e_.collision_steps;
-      for (const collision_pair& p : hits) {
-        std::string name = w.describe(p);
-        if (seen_.insert(name).second) e_.collisions.push_back(std::move(name));
-      }
+    if (!action.empty()) e_.actions.emplace_back(action.begin(), action.end());
+    const std::vector<collision_pair> hits = w.collisions();
+    if (!hits.empty()) ++e_.collision_steps;
+    for (const collision_pair& p : hits) {
+      std::string name = w.describe(p);
+      if (seen_.insert(name).second) e_.collisions.push_back(std::move(name));
     }
   }
   [[nodiscard]] episode& result() noexcept { return e_; }

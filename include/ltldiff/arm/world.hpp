@@ -120,10 +120,26 @@ class world {
       : world(std::move(s), panda_model(), options) {}
   world(scene s, arm_model<panda_dof> model, world_options options = {})
       : scene_(std::move(s)), model_(std::move(model)), options_(options) {
-    if (scene_.arms.empty())
-      throw error::create("ltldiff::arm::world: a scene has at least one arm");
-    if (scene_.arms.size() > 64) throw error::create("ltldiff::arm::world: at most 64 arms");
-    if (!(options_.dt > 0)) throw error::create("ltldiff::arm::world: dt must be > 0");
+    const auto bad = [](const std::string& what) {
+      return error::create("ltldiff::arm::world: " + what);
+    };
+    if (scene_.arms.empty()) throw bad("a scene has at least one arm");
+    if (scene_.arms.size() > 64) throw bad("at most 64 arms");
+    const world_options& opt = options_;
+    const auto positive = [](double v) { return v > 0 && std::isfinite(v); };
+    const auto non_negative = [](double v) { return v >= 0 && std::isfinite(v); };
+    if (!positive(opt.dt) || !positive(opt.release_slack) || !positive(opt.slip_distance) ||
+        !positive(opt.slip_angle) || !non_negative(opt.grasp_margin) ||
+        !non_negative(opt.support_tolerance) ||
+        !(opt.contact_margin >= 0 && opt.contact_margin < 0.01))
+      throw bad(
+          "options: dt, release_slack, slip_distance and slip_angle must be > 0, "
+          "grasp_margin and support_tolerance >= 0, contact_margin in [0, 0.01) m");
+    for (const arm_part& part : model_.parts)
+      if (!valid(part.geometry) ||
+          (part.attached == part_frame::link && (part.link < 1 || part.link > panda_dof)))
+        throw bad("arm part '" + part.name + "': invalid shape, or link outside 1..7");
+    if (!valid(scene_.table)) throw bad("the table's shape is invalid");
     for (std::size_t i = 0; i < scene_.arms.size(); ++i) {
       const arm_base& b = scene_.arms[i];
       if (!std::isfinite(b.x + b.y + b.yaw) || !model_.chain.within_limits(b.q))
@@ -147,6 +163,10 @@ class world {
         throw error::create("ltldiff::arm::world: every object has a name and a shape");
       if (o.holders_needed < 1 || o.holders_needed > 2)
         throw error::create("ltldiff::arm::world: object " + o.name + ": 1 or 2 holders");
+      if (!std::all_of(o.shapes.begin(), o.shapes.end(), [](const shape& x) { return valid(x); }) ||
+          !valid(shape::box(1, 1, 1, o.pose)))
+        throw error::create("ltldiff::arm::world: object " + o.name +
+                            ": a shape or its pose is not finite, or a size is not > 0");
       object_state st;
       st.pose = o.pose;
       if (!o.fixed) st.pose.rotation = yaw_only(o.pose.rotation);
@@ -188,7 +208,7 @@ class world {
     carry();
     settle();
     ++steps_;
-    collision_.reset();
+    collision_.invalidate();
   }
   void step(const Eigen::Ref<const Eigen::VectorXd>& actions) {
     step(std::span<const double>(actions.data(), static_cast<std::size_t>(actions.size())));
@@ -209,8 +229,8 @@ class world {
   [[nodiscard]] double time() const noexcept { return double(steps_) * options_.dt; }
 
   // Puts arm i at joint positions q (clamped into the limits) at once, without a step: the
-  // kinematics and the objects it carries follow; no grasp starts or ends. For finite
-  // differences and planning look-ahead on a copy of the world.
+  // kinematics and the objects it carries follow (and a grasp pulled apart slips, as in a
+  // step); no grasp starts. For finite differences and look-ahead on a copy of the world.
   template <class Derived>
   void place_arm(std::size_t i, const Eigen::MatrixBase<Derived>& q) {
     detail::check_size<panda_dof>("ltldiff::arm::world::place_arm", q);
@@ -219,7 +239,7 @@ class world {
     update_kinematics(i);
     carry();
     settle();
-    collision_.reset();
+    collision_.invalidate();
   }
 
   // The object's index by name; ltldiff::error naming it and the scene's objects if absent.
@@ -499,7 +519,7 @@ class world {
     }
     collision_cache(collision_cache&&) noexcept = default;
     collision_cache& operator=(collision_cache&&) noexcept = default;
-    void reset() { dirty = true; }
+    void invalidate() { dirty = true; }
     bool dirty = true;
   };
   const collision_world& collision() const {

@@ -13,38 +13,12 @@
 #include "ltldiff/arm/tasks.hpp"
 #include "ltldiff/detail/write_file.hpp"
 #include "ltldiff/ltlf/print.hpp"
+#include "nlohmann/json.hpp"
 
 namespace ltldiff::cli {
 namespace {
 
 namespace arm = ltldiff::arm;
-
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          static constexpr char hex[] = "0123456789abcdef";
-          out += "\\u00";
-          out += hex[(c >> 4) & 0xf];
-          out += hex[c & 0xf];
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + '"';
-}
 
 // Metres and radians to the millimetre for people to read.
 std::string fixed3(double v) {
@@ -127,19 +101,21 @@ int run_run(const arm::task& t, std::uint64_t seed, const std::optional<std::str
     ltldiff::detail::write_file(*svg, arm::render_svg(w, e.tcp_paths), "SVG file");
   }
   if (json) {
-    std::string pairs;
-    for (const std::string& c : e.collisions) pairs += (pairs.empty() ? "" : ", ") + json_string(c);
-    std::cout << "{\"task\": " << json_string(t.name) << ", \"seed\": " << seed
-              << ", \"steps\": " << e.steps << ", \"success\": " << (e.success ? "true" : "false")
-              << ", \"satisfied\": " << (e.satisfied ? "true" : "false")
-              << ", \"collisions\": " << e.collision_steps << ", \"collision_pairs\": [" << pairs
-              << "], \"planned\": " << (e.planned ? "true" : "false")
-              << ", \"failure\": " << json_string(e.failure) << "}\n";
+    nlohmann::ordered_json j{{"task", t.name},
+                             {"seed", seed},
+                             {"steps", e.steps},
+                             {"success", e.success},
+                             {"satisfied", e.satisfied},
+                             {"collisions", e.collision_steps},
+                             {"collision_pairs", e.collisions},
+                             {"planned", e.planned},
+                             {"failure", e.failure}};
+    std::cout << j.dump() << '\n';
   } else {
     std::cout << t.name << " seed " << seed << ": " << e.steps << " steps, "
               << (e.success ? "success" : "failure") << ", formula "
               << (e.satisfied ? "satisfied" : "violated") << " (X read as WX), "
-              << e.collision_steps << " steps with contacts\n";
+              << e.collision_steps << " states with contacts\n";
     for (const std::string& c : e.collisions) std::cout << "  contact: " << c << '\n';
     if (!e.planned) std::cout << "  not planned: " << e.failure << '\n';
   }
@@ -193,7 +169,7 @@ const command task_command{
     "  --svg F    a top and side view of the final state with every TCP's path\n"
     "  --csv F    the proposition trace: one column per proposition, one row per state (the\n"
     "             start, then after every step), 1 true, 0 false\n"
-    "  --json     one JSON object: task, seed, steps, success, satisfied, collisions (steps\n"
+    "  --json     one JSON object: task, seed, steps, success, satisfied, collisions (states\n"
     "             with contacts), collision_pairs, planned, failure\n"
     "Exit status: 0 success with the formula satisfied, 1 otherwise, 2 error (unknown task, bad\n"
     "seed, unwritable file).\n",

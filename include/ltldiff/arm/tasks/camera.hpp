@@ -28,8 +28,7 @@ inline constexpr double length = 0.28, width = 0.076, height = 0.07;
 // 0.052, 0.996): their tilts are dropped (objects rest level).
 inline constexpr double yaw = 88.24 * degree;
 inline constexpr double meat_yaw = 177.99 * degree;
-// The meat proxy (origin at its bottom) and its centre in its frame, where it is grasped.
-inline const Eigen::Vector3d meat_size(0.10, 0.05, 0.03);
+// The meat's centre in its frame (meat_object: origin at its bottom), where it is grasped.
 inline const Eigen::Vector3d meat_centre(0, 0, 0.015);
 
 // The lens (an assumption: RoboFactory's camera has no lens frame in its code): the centre of
@@ -59,7 +58,7 @@ inline constexpr double grasp_inset = 0.03, grasp_depth = 0.03, grasp_tilt = 45 
   stand.fixed = true;
   object_spec cam = box_object("camera", {length, width, height}, pose_at(x, y, 0.089, yaw), 0);
   cam.holders_needed = 2;
-  return {stand, cam, box_object("meat", meat_size, pose_at(meat_x, meat_y, 0, meat_yaw), 0)};
+  return {stand, cam, meat_object(meat_x, meat_y, meat_yaw)};
 }
 
 // ---- margins --------------------------------------------------------------------------------
@@ -76,11 +75,6 @@ inline constexpr double grasp_inset = 0.03, grasp_depth = 0.03, grasp_tilt = 45 
   off.value -= forward.value * axis.value;
   off.jacobian -= axis.value * forward.gradient + forward.value * axis.jacobian;
   return min(forward, r - distance(off, c.fixed(Eigen::Vector3d::Zero())));
-}
-
-// The camera's origin above height z (m).
-[[nodiscard]] inline margin camera_above(const margin_context& c, double z) {
-  return coordinate(c.object_point(body), 2) - z;
 }
 
 // ---- scripted solutions ---------------------------------------------------------------------

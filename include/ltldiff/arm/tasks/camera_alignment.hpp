@@ -10,8 +10,8 @@
 namespace ltldiff::arm::tasks {
 
 [[nodiscard]] inline task camera_alignment() {
-  using camera::aligned, camera::body, camera::camera_above, camera::grasp, camera::meat,
-      camera::meat_grasp, camera::on_lens_axis;
+  using camera::aligned, camera::body, camera::grasp, camera::meat, camera::meat_grasp,
+      camera::on_lens_axis;
   task t;
   t.name = "camera_alignment";
   t.title = "Camera Alignment";
@@ -37,7 +37,7 @@ namespace ltldiff::arm::tasks {
        "meat.z > 0.2 (the code's only target for the meat: its success term)",
        [](const margin_context& c) { return height_above(c, meat, 0.2); }},
       {"p2", "camera reaches target height", "camera.z > 0.2 (the success check's camera term)",
-       [](const margin_context& c) { return camera_above(c, 0.2); }},
+       [](const margin_context& c) { return height_above(c, body, 0.2); }},
       {"p3", "agents grasp camera sides", "panda-0 and panda-1 both hold the camera",
        [](const margin_context& c) { return min(held(c, 0, body), held(c, 1, body)); }},
       {"p4", "camera aligned with object",

@@ -57,6 +57,17 @@ inline constexpr double degree = pi / 180;
                       frame<>::offset(0, 0, size.z() / 2 - origin_height))},
           pose};
 }
+// The meat (Pick Meat, Place Food, the camera tasks): a box 0.10 × 0.05 × 0.03 m (length along
+// its x) with its origin at its bottom, where RoboFactory's mesh origin lies (it spawns at z = 0).
+[[nodiscard]] inline object_spec meat_object(double x, double y, double yaw) {
+  return box_object("meat", {0.10, 0.05, 0.03}, pose_at(x, y, 0, yaw), 0);
+}
+// The shoe (Pass Shoe, Long Pipeline Delivery): a box 0.22 × 0.06 × 0.07 m with its origin at its
+// centre (RoboFactory's origin sits 0.042 above the table, about half the mesh's height).
+[[nodiscard]] inline object_spec shoe_object(double x, double y, double yaw) {
+  return box_object("shoe", {0.22, 0.06, 0.07}, pose_at(x, y, 0.035, yaw), 0.035);
+}
+
 // RoboFactory's cube: half-size 0.02, origin at the centre.
 [[nodiscard]] inline object_spec cube(std::string name, double x, double y, double yaw) {
   return box_object(std::move(name), Eigen::Vector3d::Constant(0.04), pose_at(x, y, 0.02, yaw),
@@ -65,7 +76,7 @@ inline constexpr double degree = pi / 180;
 
 // ---- propositions ---------------------------------------------------------------------------
 
-// Agent i holds object j (the grasp model's verdict; margin_margin.hpp's grasp_margin).
+// Agent i holds object j (the grasp model's verdict: arm/margin.hpp's grasp_margin).
 [[nodiscard]] inline margin held(const margin_context& c, std::size_t i, std::size_t j) {
   return grasp_margin(c, i, j);
 }
@@ -162,11 +173,25 @@ inline constexpr double on_top_xy = 0.02 * std::numbers::sqrt2 + 0.005;
   f.translation = at - rotation * in_tcp;
   return f;
 }
+
 // The same, keeping the TCP's present rotation.
 [[nodiscard]] inline frame<> placing(const world& w, std::size_t agent, std::size_t j,
                                      const Eigen::Vector3d& at,
                                      const Eigen::Vector3d& local = Eigen::Vector3d::Zero()) {
   return placing(w, agent, j, at, w.arm(agent).tcp.rotation, local);
+}
+
+// The TCP pose that carries object j's origin (where it is held) to the table point xy,
+// keeping its height.
+[[nodiscard]] inline frame<> carry_to(const world& w, std::size_t agent, std::size_t j,
+                                      const Eigen::Vector2d& xy) {
+  const double z = w.object(j).pose.translation.z();
+  return placing(w, agent, j, Eigen::Vector3d(xy.x(), xy.y(), z));
+}
+
+// Agent i's base position on the table.
+[[nodiscard]] inline Eigen::Vector2d base_xy(const world& w, std::size_t agent) {
+  return w.arm(agent).base.translation.head<2>();
 }
 
 // TCP poses that one scripted step remembers for a later one ("move back to the lifted pose"):

@@ -40,7 +40,7 @@ namespace ltldiff::arm::tasks {
        "panda-0 and panda-1 both hold the barrier (min of p1, p2)",
        [](const margin_context& c) { return min(held(c, 0, barrier), held(c, 1, barrier)); }},
       {"p4", "barrier reaches target height", "barrier.z > 0.15 (the success check)",
-       [](const margin_context& c) { return coordinate(c.object_point(barrier), 2) - 0.15; }},
+       [](const margin_context& c) { return height_above(c, barrier, 0.15); }},
       {"p5", "barrier remains stable",
        "the barrier's tilt (angle between its local z and world z) is below 10° (margin 10° − "
        "tilt, rad)",

@@ -32,8 +32,7 @@ namespace ltldiff::arm::tasks {
     // the centre); yaw 90.92° from q = (0.495, 0.498, 0.503, 0.505), so its long axis lies
     // along the row.
     const double x = draw(e, -0.17, 0.15), y = draw(e, 1.0, 0.2);
-    s.objects = {
-        box_object("shoe", {0.22, 0.06, 0.07}, pose_at(x, y, 0.035, 90.92 * degree), 0.035)};
+    s.objects = {shoe_object(x, y, 90.92 * degree)};
     const double gx = draw(e, -0.15, 0.1), gy = draw(e, -1.2, 0.1);
     s.goals = {{"goal", {gx, gy}, 0.1}};
     return s;
@@ -65,10 +64,6 @@ namespace ltldiff::arm::tasks {
     // Beyond this horizontal distance from the base (m), a top-down grasp 0.12 below its
     // approach, or a carry, is near the edge of the Panda's reach.
     constexpr double reach = 0.75;
-    const auto base_xy = [](const world& w, std::size_t agent) {
-      const arm_base& b = w.scene_spec().arms[agent];
-      return Eigen::Vector2d(b.x, b.y);
-    };
     // Top-down across the shoe's 0.06 width, the TCP 0.03 below its top: at its centre, or,
     // when the centre lies beyond reach, at the point of its long axis nearest the base (at
     // most 0.08 from the centre, well inside its 0.11 half-length).
@@ -80,11 +75,6 @@ namespace ltldiff::arm::tasks {
               ? std::clamp(to_base.dot(pose.rotation.col(0).head<2>()), -0.08, 0.08)
               : 0.0;
       return grasp_from_above(w, agent, shoe, Eigen::Vector3d(along, 0, 0.005), true);
-    };
-    // The shoe's centre carried to a table point, keeping the height.
-    const auto carry_to = [](const world& w, std::size_t agent, const Eigen::Vector2d& xy) {
-      const double z = w.object(shoe).pose.translation.z();
-      return placing(w, agent, shoe, Eigen::Vector3d(xy.x(), xy.y(), z));
     };
     // Hand-off points: x = base x + 0.6, y = midway to the next arm's base.
     const std::array<Eigen::Vector2d, 4> hand_off{
@@ -105,7 +95,7 @@ namespace ltldiff::arm::tasks {
                        }});
       if (agent > 0) {
         steps.push_back({who + " move to the hand-off point", [=](executor& x) {
-                           x.move({{agent, carry_to(x.state(), agent, hand_off[agent])}});
+                           x.move({{agent, carry_to(x.state(), agent, shoe, hand_off[agent])}});
                          }});
       } else {
         // The goal centre, or the point 0.05 from it toward the base (still well inside the
@@ -113,9 +103,9 @@ namespace ltldiff::arm::tasks {
         steps.push_back({who + " move to the goal centre", [=](executor& x) {
                            const world& w = x.state();
                            const Eigen::Vector2d g = w.goal("goal").centre;
-                           frame<> f = carry_to(w, 0, g);
+                           frame<> f = carry_to(w, 0, shoe, g);
                            if ((f.translation.head<2>() - base_xy(w, 0)).norm() > reach)
-                             f = carry_to(w, 0, g + 0.05 * (base_xy(w, 0) - g).normalized());
+                             f = carry_to(w, 0, shoe, g + 0.05 * (base_xy(w, 0) - g).normalized());
                            x.move({{0, f}});
                          }});
       }

@@ -24,8 +24,7 @@ namespace ltldiff::arm::tasks {
     // spawn height is about half the shoe's); yaw 170.84° from q = (0.055, 0.058, 0.705,
     // 0.705), whose 90° roll only stands the y-up mesh upright.
     const double x = draw(e, -0.3, -0.2), y = draw(e, -0.3, -0.2);
-    s.objects = {
-        box_object("shoe", {0.22, 0.06, 0.07}, pose_at(x, y, 0.035, 170.84 * degree), 0.035)};
+    s.objects = {shoe_object(x, y, 170.84 * degree)};
     const double gx = draw(e, 0.3, 0.2), gy = draw(e, 0.3, 0.2);
     s.goals = {{"goal", {gx, gy}, 0.1}};
     return s;
@@ -68,11 +67,6 @@ namespace ltldiff::arm::tasks {
     const auto grasp = [](const world& w, std::size_t agent) {
       return grasp_from_above(w, agent, shoe, Eigen::Vector3d(0, 0, 0.005), true);
     };
-    // The shoe's centre carried to a table point, keeping the height.
-    const auto carry_to = [](const world& w, std::size_t agent, const Eigen::Vector2d& xy) {
-      const double z = w.object(shoe).pose.translation.z();
-      return placing(w, agent, shoe, Eigen::Vector3d(xy.x(), xy.y(), z));
-    };
     return std::vector<script_step>{
         {"panda-0 move above the grasp (+0.12)",
          [=](executor& x) {
@@ -89,7 +83,7 @@ namespace ltldiff::arm::tasks {
          }},
         {"panda-0 move to the hand-off point (0, 0)",
          [=](executor& x) {
-           x.move({{0, carry_to(x.state(), 0, hand_off)}});
+           x.move({{0, carry_to(x.state(), 0, shoe, hand_off)}});
          }},
         {"panda-0 open", [](executor& x) { x.open({0}); }},
         // RoboFactory's pose1[:2] −= 0.15: away from (0, 0) on both axes, out of panda-1's
@@ -116,7 +110,7 @@ namespace ltldiff::arm::tasks {
          }},
         {"panda-1 move to the goal centre",
          [=](executor& x) {
-           x.move({{1, carry_to(x.state(), 1, x.state().goal("goal").centre)}});
+           x.move({{1, carry_to(x.state(), 1, shoe, x.state().goal("goal").centre)}});
          }},
         {"panda-1 open", [](executor& x) { x.open({1}); }},
     };

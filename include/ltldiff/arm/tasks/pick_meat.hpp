@@ -20,7 +20,7 @@ namespace ltldiff::arm::tasks {
     // Origin at the bottom (it spawns at z = 0); yaw 3.75° from q = (0.996, 0.055, −0.062,
     // 0.036), whose 10° tilt is dropped (objects rest level).
     const double x = draw(e, -0.05, 0.2), y = draw(e, -0.05, 0.2);
-    s.objects = {box_object("meat", {0.10, 0.05, 0.03}, pose_at(x, y, 0, 3.75 * degree), 0)};
+    s.objects = {meat_object(x, y, 3.75 * degree)};
     return s;
   };
   t.success = [](const world& w) { return w.object(meat).pose.translation.z() > 0.15; };

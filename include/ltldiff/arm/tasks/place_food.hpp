@@ -45,8 +45,7 @@ namespace ltldiff::arm::tasks {
                       pose_at(x, y, rim, yaw)};
     // The meat (as in Pick Meat: origin at its bottom), its xy overwritten to (pot.x, pot.y −
     // 0.25); yaw 84.88° from q = (0.733, 0.082, −0.011, 0.675), whose tilt is dropped.
-    object_spec food =
-        box_object("meat", {0.10, 0.05, 0.03}, pose_at(x, y - 0.25, 0, 84.88 * degree), 0);
+    object_spec food = meat_object(x, y - 0.25, 84.88 * degree);
     s.objects = {body, cover, food};
     return s;
   };
@@ -76,9 +75,7 @@ namespace ltldiff::arm::tasks {
     // long axis: carried with its centre over the pot, the TCP then stays within reach.
     const auto meat_grasp = [](const world& w) {
       const frame<>& pose = w.object(meat).pose;
-      const Eigen::Vector2d back =
-          Eigen::Vector2d(w.scene_spec().arms[0].x, w.scene_spec().arms[0].y) -
-          pose.translation.head<2>();
+      const Eigen::Vector2d back = base_xy(w, 0) - pose.translation.head<2>();
       const double end = back.dot(pose.rotation.col(0).head<2>()) < 0 ? -0.03 : 0.03;
       return grasp_from_above(w, 0, meat, Eigen::Vector3d(end, 0, 0.015), true);
     };
@@ -113,9 +110,7 @@ namespace ltldiff::arm::tasks {
          [](executor& x) {
            const world& w = x.state();
            const Eigen::Vector2d c = w.object(pot).pose.translation.head<2>();
-           const Eigen::Vector2d to_base =
-               (Eigen::Vector2d(w.scene_spec().arms[0].x, w.scene_spec().arms[0].y) - c)
-                   .normalized();
+           const Eigen::Vector2d to_base = (base_xy(w, 0) - c).normalized();
            const Eigen::Vector2d p = c + 0.02 * to_base;
            x.move({{0, placing(w, 0, meat, Eigen::Vector3d(p.x(), p.y(), rim + 0.03))}});
          }},

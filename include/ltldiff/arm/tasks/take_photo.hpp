@@ -41,8 +41,8 @@ inline constexpr double press_height = 0.01;
 }  // namespace take_photo_detail
 
 [[nodiscard]] inline task take_photo() {
-  using camera::aligned, camera::body, camera::camera_above, camera::grasp, camera::meat,
-      camera::meat_grasp, camera::on_lens_axis;
+  using camera::aligned, camera::body, camera::grasp, camera::meat, camera::meat_grasp,
+      camera::on_lens_axis;
   using take_photo_detail::near_shutter, take_photo_detail::photo_taken,
       take_photo_detail::press_height, take_photo_detail::shutter_box,
       take_photo_detail::shutter_offset;
@@ -83,7 +83,7 @@ inline constexpr double press_height = 0.01;
          return min(height_above(c, meat, 0.2), 0.08 - dy);
        }},
       {"p2", "camera reaches target height", "camera.z > 0.2 (the success check's camera term)",
-       [](const margin_context& c) { return camera_above(c, 0.2); }},
+       [](const margin_context& c) { return height_above(c, body, 0.2); }},
       {"p3", "camera aligned with object",
        "the meat's centre lies in front of the lens (the centre of the camera's −y face, looking "
        "along its −y, ≈ world +x) and within 0.05 m of the lens axis: min(forward distance, "
