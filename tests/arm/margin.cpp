@@ -1,11 +1,13 @@
 #include "ltldiff/arm/margin.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "ltldiff/arm/tasks/common.hpp"
 #include "world_driver.hpp"
 
 using namespace ltldiff::arm;
