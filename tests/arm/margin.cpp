@@ -23,25 +23,13 @@ double worst_gradient_error(const world& w, F f, const Eigen::RowVectorXd& gradi
   double worst = 0;
   for (std::size_t i = 0; i < w.arms(); ++i)
     for (int k = 0; k < 7; ++k) {
-      const auto at = [&](double d) {
-        world copy = w;
-        joint_vector q = w.arm(i).q;
-        q[k] += d;
-        copy.place_arm(i, q);
-        return f(copy);
-      };
-      const double fd = (at(h) - at(-h)) / (2 * h);
+      const double fd = (at_joint(w, f, i, k, h) - at_joint(w, f, i, k, -h)) / (2 * h);
       worst = std::max(worst, std::abs(fd - gradient[Eigen::Index(7 * i) + k]));
     }
   return worst;
 }
 
 const double pi = std::numbers::pi;
-
-// Two arms facing each other across y, as in LiftBarrier.
-std::vector<arm_base> facing() {
-  return {{0, -0.75, pi / 2, panda_rest_pose()}, {0, 0.75, -pi / 2, panda_rest_pose()}};
-}
 
 }  // namespace
 

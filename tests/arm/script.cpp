@@ -11,16 +11,6 @@
 using namespace ltldiff::arm;
 using namespace ltldiff::arm::test;
 
-namespace {
-
-const double pi = std::numbers::pi;
-
-std::vector<arm_base> facing() {
-  return {{0, -0.75, pi / 2, panda_rest_pose()}, {0, 0.75, -pi / 2, panda_rest_pose()}};
-}
-
-}  // namespace
-
 TEST_CASE("a move follows a straight TCP line at the joint speed", "[arm][script]") {
   world w(scene{{front_arm()}, {}, {}});
   std::vector<Vector3d> tcps;

@@ -10,7 +10,10 @@
 
 #include <catch2/catch.hpp>
 
+#include "world_driver.hpp"
+
 using namespace ltldiff::arm;
+using ltldiff::arm::test::at_joint;
 
 namespace {
 
@@ -99,14 +102,11 @@ TEST_CASE("proposition gradients match finite differences near their boundaries"
         ++states[k];
         for (std::size_t i = 0; i < s.arms(); ++i)
           for (int j = 0; j < 7; ++j) {
-            const auto at = [&](double d) {
-              world copy = s;
-              joint_vector q = s.arm(i).q;
-              q[j] += d;
-              copy.place_arm(i, q);
+            const auto value = [&](const world& copy) {
               return t.propositions[k].evaluate(margin_context(copy)).value;
             };
-            const double forward = (at(h) - m.value) / h, backward = (m.value - at(-h)) / h;
+            const double forward = (at_joint(s, value, i, j, h) - m.value) / h;
+            const double backward = (m.value - at_joint(s, value, i, j, -h)) / h;
             const double g = m.gradient[Eigen::Index(7 * i) + j];
             double error = 0;
             if (std::abs(forward - backward) > 1e-4) {

@@ -1,6 +1,7 @@
 // Test helpers that drive a world: joint targets by IK, stepping until arrival, straight moves.
 #pragma once
 
+#include <numbers>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -56,6 +57,23 @@ inline void move_linear(world& w, const std::vector<Vector3d>& to, const std::ve
   std::vector<joint_vector> hold;
   for (std::size_t i = 0; i < w.arms(); ++i) hold.push_back(w.arm(i).q);
   drive(w, hold, g, 5);
+}
+
+// Two arms facing each other across y, 1.5 m apart (LiftBarrier's and PassShoe's bases).
+inline std::vector<arm_base> facing() {
+  constexpr double pi = std::numbers::pi;
+  return {{0, -0.75, pi / 2, panda_rest_pose()}, {0, 0.75, -pi / 2, panda_rest_pose()}};
+}
+
+// f(world) on a copy of w with joint j of arm i moved by d (carried objects follow): the
+// finite differences of margins over joints.
+template <class F>
+double at_joint(const world& w, F f, std::size_t i, int j, double d) {
+  world copy = w;
+  joint_vector q = w.arm(i).q;
+  q[j] += d;
+  copy.place_arm(i, q);
+  return f(copy);
 }
 
 // f moved by `by` (world), orientation kept.
