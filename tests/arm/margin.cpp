@@ -53,6 +53,22 @@ TEST_CASE("points of a two-handed object move as the world carries it", "[arm][m
     const auto coordinate_of = [&](const world& s) { return s.object(0).pose.apply(local)[axis]; };
     CHECK(worst_gradient_error(w, coordinate_of, p.jacobian.row(axis)) < 1e-6);
   }
+  // Its tilt (Lift Barrier's "stable"): the angle of its local z from world z, and the margin's
+  // gradient through both hands. The bar turns with its first holder: panda-0's wrist tilts it
+  // (0.05 rad, within the slip limits).
+  world v = w;
+  joint_vector q0 = v.arm(0).q;
+  q0[5] += 0.05;
+  v.place_arm(0, q0);
+  REQUIRE(v.object(0).holders.size() == 2);
+  const margin stable = tasks::tilt_below(margin_context(v), 0, 10 * tasks::degree);
+  const double tilt = std::acos(std::clamp(v.object(0).pose.rotation(2, 2), -1.0, 1.0));
+  CHECK(tilt > 0.01);
+  CHECK(stable.value == Approx(10 * tasks::degree - tilt).margin(1e-9));
+  const auto stable_of = [](const world& s) {
+    return tasks::tilt_below(margin_context(s), 0, 10 * tasks::degree).value;
+  };
+  CHECK(worst_gradient_error(v, stable_of, stable.gradient) < 1e-6);
 }
 
 TEST_CASE("the grasp margin's gradient through the TCP, the closing axis and a carrier",
