@@ -125,7 +125,7 @@ TEST_CASE("proposition gradients match finite differences near their boundaries"
     script_options o;
     o.max_steps = t.max_steps;
     executor x(w, o, [&](const world& s, std::span<const double>) { probe(s); });
-    for (script_step& s : t.solution()) s.run(x);
+    for (script_step& s : scripted_solution(t)) s.run(x);
     int total = 0;
     for (int n : smooth) total += n;
     INFO(t.name);
@@ -162,8 +162,9 @@ TEST_CASE("a script with a primitive dropped or two swapped is reported violated
   CHECK(std::size(table) == all_tasks().size());
   for (const edits& e : table) {
     const task& t = find_task(e.task);
-    INFO(t.name << ": drop " << e.drop << " (" << t.solution()[std::size_t(e.drop)].name
-                << "), swap " << e.swap << " (" << t.solution()[std::size_t(e.swap)].name << ")");
+    INFO(t.name << ": drop " << e.drop << " (" << scripted_solution(t)[std::size_t(e.drop)].name
+                << "), swap " << e.swap << " (" << scripted_solution(t)[std::size_t(e.swap)].name
+                << ")");
     REQUIRE(run_script(t, 0).satisfied);
     const episode dropped = run_script(t, 0, {.drop = e.drop});
     const episode swapped = run_script(t, 0, {.swap = e.swap});

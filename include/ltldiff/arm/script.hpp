@@ -1,12 +1,16 @@
 // ltldiff/arm/script.hpp — RoboFactory's planner primitives on the kinematic world: straight-line
 // TCP moves planned through IK and timed within a joint speed, gripper close and open, hold.
-// Every primitive is a barrier (the next starts when it ends), as in RoboFactory's solutions.
-// Scripted solutions and demonstration generators drive the world through this one executor.
+// A primitive plans per-step commands into its agents' queues. With `barrier` on (RoboFactory's
+// solutions) it also plays them: the next primitive starts when it ends. With it off the caller
+// steps the world (advance) and may plan for one agent while another is still moving — how the
+// LTLf demonstration generator runs concurrent phases. Both drive the world through this one
+// executor.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <numbers>
 #include <span>
@@ -71,7 +75,18 @@ struct script_options {
   int gripper_steps = 20;          // steps of one close or open
   double gripper_rate = 0.1;       // change of the gripper command per step
   long max_steps = 0;              // > 0: a run that would take more steps stops there
+  // Time scaling of a move along its path: 0 constant joint speed (RoboFactory's), 1 minimum
+  // jerk (10τ³ − 15τ⁴ + 6τ⁵), blends between. Its peak speed is 1 + 0.875·smoothness times the
+  // mean, so a smoother move takes longer to stay within joint_speed.
+  double smoothness = 0;
+  bool barrier = true;  // every primitive plays to its end before returning
 };
+
+// The fraction of a move's path reached at time fraction tau ∈ [0, 1].
+[[nodiscard]] inline double time_scaling(double tau, double smoothness) noexcept {
+  const double minimum_jerk = tau * tau * tau * (10 + tau * (-15 + 6 * tau));
+  return (1 - smoothness) * tau + smoothness * minimum_jerk;
+}
 
 // A planned move the executor cannot make: an IK waypoint that does not converge. Names the
 // agent, the waypoint and how close IK came.
@@ -94,24 +109,53 @@ class step_limit : public error {
 // Called after every world step with the world and the action it took.
 using step_observer = std::function<void(const world&, std::span<const double> action)>;
 
-// Invariant: commands_ holds each agent's current joint targets and gripper command; agents not
-// named by a primitive hold them (their measured joints and their last gripper command).
+// Invariant: q_ and g_ hold each agent's current joint targets and gripper command, queue_ its
+// planned commands after them; an agent with an empty queue holds its targets (its measured
+// joints and its last gripper command at the start).
 class executor {
  public:
   executor(world& w, script_options options = {}, step_observer observe = {})
-      : world_(&w), options_(options), observe_(std::move(observe)), ik_(w.model().chain) {
-    if (!(options_.joint_speed > 0) || !(options_.waypoint_spacing > 0) ||
-        !(options_.waypoint_angle > 0) || options_.gripper_steps < 1 ||
-        !(options_.gripper_rate > 0))
-      throw error::create("ltldiff::arm::executor: speeds, spacings and gripper steps must be > 0");
+      : world_(&w), observe_(std::move(observe)), ik_(w.model().chain) {
+    set_options(options);
     for (std::size_t i = 0; i < w.arms(); ++i) {
       q_.push_back(w.arm(i).q);
       g_.push_back(w.arm(i).command);
     }
+    queue_.resize(w.arms());
   }
 
   [[nodiscard]] const world& state() const noexcept { return *world_; }
   [[nodiscard]] const script_options& options() const noexcept { return options_; }
+  // Applies to the primitives planned from now on (the generator's per-primitive parameters).
+  void set_options(const script_options& o) {
+    if (!(o.joint_speed > 0) || !(o.waypoint_spacing > 0) || !(o.waypoint_angle > 0) ||
+        o.gripper_steps < 1 || !(o.gripper_rate > 0))
+      throw error::create("ltldiff::arm::executor: speeds, spacings and gripper steps must be > 0");
+    if (!(o.smoothness >= 0 && o.smoothness <= 1))
+      throw error::create("ltldiff::arm::executor: smoothness must lie in [0, 1]");
+    options_ = o;
+  }
+
+  // Agent i has no planned commands left.
+  [[nodiscard]] bool idle(std::size_t i) const { return queue_.at(i).empty(); }
+  [[nodiscard]] bool idle() const noexcept {
+    for (const auto& q : queue_)
+      if (!q.empty()) return false;
+    return true;
+  }
+  // One world step: every agent takes its next planned command, or holds.
+  void advance() {
+    for (std::size_t i = 0; i < queue_.size(); ++i)
+      if (!queue_[i].empty()) {
+        q_[i] = queue_[i].front().q, g_[i] = queue_[i].front().g;
+        queue_[i].pop_front();
+      }
+    step();
+  }
+  // Steps until every queue is empty.
+  void drain() {
+    while (!idle()) advance();
+  }
 
   // Each named agent's TCP along a straight line (position) and a slerp (orientation) to its
   // target, through IK waypoints no further apart than the spacings, timed so that no joint
@@ -130,12 +174,17 @@ class executor {
     }
     const double per_step = options_.joint_speed * world_->options().dt;
     const double longest = lengths.empty() ? 0 : *std::max_element(lengths.begin(), lengths.end());
-    const long steps = std::max(1L, long(std::ceil(longest / per_step - 1e-9)));
+    const double peak = 1 + 0.875 * options_.smoothness;
+    const long steps = std::max(1L, long(std::ceil(longest * peak / per_step - 1e-9)));
     for (long n = 1; n <= steps; ++n) {
-      for (std::size_t m = 0; m < targets.size(); ++m)
-        q_[targets[m].agent] = along(paths[m], lengths[m] * double(n) / double(steps));
-      step();
+      const double s = time_scaling(double(n) / double(steps), options_.smoothness);
+      for (std::size_t m = 0; m < targets.size(); ++m) {
+        const std::size_t i = targets[m].agent;
+        queue_[i].push_back({along(paths[m], lengths[m] * s), planned_g(i)});
+      }
     }
+    if (targets.empty()) queue_hold(all_agents(), 1);
+    finish();
   }
   void move(std::initializer_list<tcp_target> targets) {
     move(std::span<const tcp_target>(targets.begin(), targets.size()));
@@ -148,9 +197,15 @@ class executor {
   void close(std::initializer_list<std::size_t> agents) { close({agents.begin(), agents.size()}); }
   void open(std::initializer_list<std::size_t> agents) { open({agents.begin(), agents.size()}); }
 
-  // Every arm holds for n steps.
+  // The named arms (every arm) hold their targets for n steps.
+  void hold(std::span<const std::size_t> agents, long n) {
+    for (std::size_t i : agents) check_agent(i);
+    queue_hold(std::vector<std::size_t>(agents.begin(), agents.end()), n);
+    finish();
+  }
   void hold(long n) {
-    for (long k = 0; k < n; ++k) step();
+    queue_hold(all_agents(), n);
+    finish();
   }
 
   // Agent i's TCP now (world).
@@ -163,14 +218,46 @@ class executor {
                           std::to_string(world_->arms()) + " agents)");
   }
 
+  struct command {
+    joint_vector q;
+    double g;
+  };
+
+  // The joint targets and gripper command an agent will have when its queue is played.
+  [[nodiscard]] const joint_vector& planned_q(std::size_t i) const {
+    return queue_[i].empty() ? q_[i] : queue_[i].back().q;
+  }
+  [[nodiscard]] double planned_g(std::size_t i) const {
+    return queue_[i].empty() ? g_[i] : queue_[i].back().g;
+  }
+  [[nodiscard]] std::vector<std::size_t> all_agents() const {
+    std::vector<std::size_t> all(queue_.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    return all;
+  }
+  void queue_hold(const std::vector<std::size_t>& agents, long n) {
+    for (std::size_t i : agents) {
+      const command c{planned_q(i), planned_g(i)};
+      for (long k = 0; k < n; ++k) queue_[i].push_back(c);
+    }
+  }
+  // A primitive's commands are queued; with a barrier they are played now.
+  void finish() {
+    if (options_.barrier) drain();
+  }
+
   void grip(std::span<const std::size_t> agents, double to) {
     for (std::size_t i : agents) check_agent(i);
-    for (int k = 0; k < options_.gripper_steps; ++k) {
-      for (std::size_t i : agents)
-        g_[i] = to < g_[i] ? std::max(to, g_[i] - options_.gripper_rate)
-                           : std::min(to, g_[i] + options_.gripper_rate);
-      step();
+    for (std::size_t i : agents) {
+      const joint_vector q = planned_q(i);
+      double g = planned_g(i);
+      for (int k = 0; k < options_.gripper_steps; ++k) {
+        g = to < g ? std::max(to, g - options_.gripper_rate)
+                   : std::min(to, g + options_.gripper_rate);
+        queue_[i].push_back({q, g});
+      }
     }
+    finish();
   }
 
   void step() {
@@ -189,13 +276,13 @@ class executor {
   // current joint targets.
   std::vector<joint_vector> plan_line(std::size_t i, const frame<>& target) {
     const frame<>& base = world_->arm(i).base;
-    const frame<> from = base * tcp_pose(world_->model().chain, q_[i]);
+    const frame<> from = base * tcp_pose(world_->model().chain, planned_q(i));
     const Eigen::Quaterniond qa(from.rotation), qb(target.rotation);
     const double distance = (target.translation - from.translation).norm();
     const double angle = qa.angularDistance(qb);
     const int n = std::max(1, int(std::ceil(std::max(distance / options_.waypoint_spacing,
                                                      angle / options_.waypoint_angle))));
-    std::vector<joint_vector> path{q_[i]};
+    std::vector<joint_vector> path{planned_q(i)};
     for (int k = 1; k <= n; ++k) {
       const double s = double(k) / n;
       frame<> w;
@@ -230,6 +317,7 @@ class executor {
   ik_solver<double, panda_dof> ik_;
   std::vector<joint_vector> q_;
   std::vector<double> g_;
+  std::vector<std::deque<command>> queue_;
   std::vector<double> action_;
 };
 

@@ -4,6 +4,7 @@
 // (steps, success, the proposition trace and its verdict, collisions, TCP paths, actions).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -45,6 +46,75 @@ struct script_step {
   std::function<void(executor&)> run;
 };
 
+// A sub-task of one or more agents: primitives run in order (targets computed as each starts),
+// with what the demonstration generator uses to place it on the formula's DFA — the
+// propositions that must hold when it starts (needs) and the ones its primitives make hold or fail,
+// in the order they do (docs/demonstrations.md). A literal is a proposition's name, negated with a
+// leading '!': "p1", "!p3".
+struct segment {
+  std::string name;                                  // "panda-0 grasps the meat"
+  std::vector<std::size_t> agents;                   // the arms its primitives move
+  std::vector<std::string> needs;                    // literals that hold when it may start
+  std::vector<std::vector<std::string>> milestones;  // literals it makes hold, in order
+  std::vector<script_step> steps;
+};
+
+// A task's solution: its segments (each agent's in the order it performs them: its own part of
+// the solution is fixed) and RoboFactory's fixed schedule — rounds of segments run together,
+// primitive by primitive, each primitive a barrier for every arm. `derived` names propositions
+// that are Boolean functions of others ("p3" = "p1 & p2"), recomputed after every milestone.
+struct solution_structure {
+  std::vector<segment> segments;
+  std::vector<std::vector<std::size_t>> schedule;
+  std::vector<std::pair<std::string, std::string>> derived;
+};
+
+namespace detail {
+
+// Plans the callable's primitives without playing them, then plays them together.
+template <class Plan>
+void run_together(executor& x, Plan&& plan) {
+  script_options o = x.options();
+  const bool barrier = o.barrier;
+  o.barrier = false;
+  x.set_options(o);
+  plan();
+  o.barrier = barrier;
+  x.set_options(o);
+  x.drain();
+}
+
+}  // namespace detail
+
+// RoboFactory's scripted solution from a structure: for each round of the schedule, the k-th
+// primitives of its segments planned together and played to the end of the longest (agents
+// that finish first hold), k = 0, 1, ...; every primitive is a barrier for all arms.
+[[nodiscard]] inline std::vector<script_step> scripted_steps(const solution_structure& s) {
+  std::vector<script_step> out;
+  for (const std::vector<std::size_t>& round : s.schedule) {
+    std::size_t longest = 0;
+    for (std::size_t i : round) longest = std::max(longest, s.segments.at(i).steps.size());
+    for (std::size_t k = 0; k < longest; ++k) {
+      std::vector<script_step> parts;
+      for (std::size_t i : round)
+        if (k < s.segments[i].steps.size()) parts.push_back(s.segments[i].steps[k]);
+      if (parts.size() == 1) {
+        out.push_back(std::move(parts.front()));
+        continue;
+      }
+      script_step joint;
+      for (const script_step& p : parts) joint.name += (joint.name.empty() ? "" : " + ") + p.name;
+      joint.run = [parts](executor& x) {
+        detail::run_together(x, [&] {
+          for (const script_step& p : parts) p.run(x);
+        });
+      };
+      out.push_back(std::move(joint));
+    }
+  }
+  return out;
+}
+
 struct task {
   std::string name;   // "pick_meat": the CLI's and data/specs/' name
   std::string title;  // "Pick Meat": the spec's task field
@@ -57,8 +127,9 @@ struct task {
   std::function<scene(std::mt19937_64&)> make_scene;
   // RoboFactory's success check on the final state.
   std::function<bool(const world&)> success;
-  // A fresh list of the scripted solution's primitives (steps may share state with each other).
-  std::function<std::vector<script_step>()> solution;
+  // A fresh solution structure (its steps may share state with each other).
+  std::function<solution_structure()> structure;
+  std::function<std::vector<script_step>()> solution;  // TRANSITION: tasks not yet structured
   std::string notes;  // what differs from RoboFactory's scene and why
 
   [[nodiscard]] std::vector<std::string> proposition_names() const {
@@ -67,6 +138,11 @@ struct task {
     return names;
   }
 };
+
+// RoboFactory's scripted solution: the structure's schedule, primitive by primitive.
+[[nodiscard]] inline std::vector<script_step> scripted_solution(const task& t) {
+  return t.structure ? scripted_steps(t.structure()) : t.solution();
+}
 
 // Which primitives of the solution run: all, all but one, or all with two swapped (the tests'
 // violating variants).
@@ -152,7 +228,7 @@ class episode_recorder {
   rec.record(w);
   options.max_steps = t.max_steps;
   executor x(w, options, [&rec](const world& s, std::span<const double> a) { rec.record(s, a); });
-  std::vector<script_step> steps = t.solution();
+  std::vector<script_step> steps = scripted_solution(t);
   if (edit.swap >= 0 && std::size_t(edit.swap) + 1 < steps.size())
     std::swap(steps[std::size_t(edit.swap)], steps[std::size_t(edit.swap) + 1]);
   if (edit.drop >= 0 && std::size_t(edit.drop) < steps.size())

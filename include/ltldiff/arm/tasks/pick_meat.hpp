@@ -32,25 +32,40 @@ namespace ltldiff::arm::tasks {
       {"p3", "meat reaches target height", "meat.z > 0.15 (the success check)",
        [](const margin_context& c) { return height_above(c, meat, 0.15); }},
   };
-  t.solution = [] {
+  t.structure = [] {
     const Eigen::Vector3d centre(0, 0, 0.015);
-    return std::vector<script_step>{
-        // RoboFactory moves straight to the grasp; from the rest pose that path sweeps the
-        // open fingers through the meat's end, so it comes down from 5 cm above.
-        {"move above the grasp",
-         [=](executor& x) {
-           x.move({{0, raised(grasp_from_above(x.state(), 0, meat, centre, true), 0.05)}});
+    solution_structure s;
+    s.segments = {
+        {"panda-0 grasps the meat",
+         {0},
+         {},
+         {{"p1"}},
+         {
+             // RoboFactory moves straight to the grasp; from the rest pose that path sweeps the
+             // open fingers through the meat's end, so it comes down from 5 cm above.
+             {"move above the grasp",
+              [=](executor& x) {
+                x.move({{0, raised(grasp_from_above(x.state(), 0, meat, centre, true), 0.05)}});
+              }},
+             {"descend to the grasp",
+              [=](executor& x) {
+                x.move({{0, grasp_from_above(x.state(), 0, meat, centre, true)}});
+              }},
+             {"close", [](executor& x) { x.close({0}); }},
          }},
-        {"descend to the grasp",
-         [=](executor& x) {
-           x.move({{0, grasp_from_above(x.state(), 0, meat, centre, true)}});
-         }},
-        {"close", [](executor& x) { x.close({0}); }},
-        {"lift +0.2",
-         [](executor& x) {
-           x.move({{0, raised(x.tcp(0), 0.2)}});
+        {"panda-0 lifts the meat",
+         {0},
+         {"p1"},
+         {{"p2"}, {"p3"}},
+         {
+             {"lift +0.2",
+              [](executor& x) {
+                x.move({{0, raised(x.tcp(0), 0.2)}});
+              }},
          }},
     };
+    s.schedule = {{0}, {1}};
+    return s;
   };
   t.notes =
       "Meat proxy: a box 0.10 × 0.05 × 0.03 m with its origin at the bottom, grasped top-down "
