@@ -210,6 +210,12 @@ class executor {
 
   // Agent i's TCP now (world).
   [[nodiscard]] const frame<>& tcp(std::size_t i) const { return world_->arm(i).tcp; }
+  // Agent i's TCP (world) at the joint targets its planned commands end at: tcp(i) once they
+  // are played (the world reaches targets within the speed limits step by step).
+  [[nodiscard]] frame<> planned_tcp(std::size_t i) const {
+    check_agent(i);
+    return world_->arm(i).base * tcp_pose(world_->model().chain, planned_q(i));
+  }
 
  private:
   void check_agent(std::size_t i) const {

@@ -115,12 +115,21 @@ void run_together(executor& x, Plan&& plan) {
   return out;
 }
 
+// A formula for the task over its propositions and primitives: the paper's (named "paper") or
+// a documented variant (another order of sub-goals, an added constraint), in ltldiff syntax.
+struct task_variant {
+  std::string name;
+  std::string formula;
+  std::string description;
+};
+
 struct task {
   std::string name;   // "pick_meat": the CLI's and data/specs/' name
   std::string title;  // "Pick Meat": the spec's task field
   std::size_t agents = 1;
   long max_steps = 500;
-  std::string formula;  // the paper's formula, as data/specs/<name>.json has it
+  std::string formula;                 // the paper's formula, as data/specs/<name>.json has it
+  std::vector<task_variant> variants;  // beside the paper's (docs/demonstrations.md)
   std::string success_text;
   std::vector<proposition> propositions;
   // The scene, randomised from the engine (one-sided ranges, robofactory-tasks.md §0).
@@ -132,6 +141,12 @@ struct task {
   std::function<std::vector<script_step>()> solution;  // TRANSITION: tasks not yet structured
   std::string notes;  // what differs from RoboFactory's scene and why
 
+  // The paper's formula first, then the variants.
+  [[nodiscard]] std::vector<task_variant> formulas() const {
+    std::vector<task_variant> all{{"paper", formula, "the paper's formula"}};
+    all.insert(all.end(), variants.begin(), variants.end());
+    return all;
+  }
   [[nodiscard]] std::vector<std::string> proposition_names() const {
     std::vector<std::string> names;
     for (const proposition& p : propositions) names.push_back(p.name);

@@ -200,10 +200,12 @@ inline constexpr double on_top_xy = 0.02 * std::numbers::sqrt2 + 0.005;
 // present TCP, so the later move stays plannable and does nothing.
 class pose_memory {
  public:
-  void remember(const executor& x, std::size_t agent) { poses_[agent] = x.tcp(agent); }
+  // The pose the agent's planned commands end at, so a step may remember right after planning
+  // a move, whether the executor plays it at once or later.
+  void remember(const executor& x, std::size_t agent) { poses_[agent] = x.planned_tcp(agent); }
   [[nodiscard]] frame<> recall(const executor& x, std::size_t agent) const {
     const auto it = poses_.find(agent);
-    return it == poses_.end() ? x.tcp(agent) : it->second;
+    return it == poses_.end() ? x.planned_tcp(agent) : it->second;
   }
 
  private:

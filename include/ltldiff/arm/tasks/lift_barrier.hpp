@@ -46,7 +46,7 @@ namespace ltldiff::arm::tasks {
        "tilt, rad)",
        [](const margin_context& c) { return tilt_below(c, barrier, max_tilt); }},
   };
-  t.solution = [] {
+  t.structure = [] {
     // Grasp points on the bar's top, 0.20 from its centre along the long axis (panda-0 the end
     // toward −y, panda-1 the end toward +y), closing across the 0.04 width; the TCP 0.03 below
     // the top, so the hand (0.045 above the TCP) clears it.
@@ -54,30 +54,51 @@ namespace ltldiff::arm::tasks {
       const double end = agent == 0 ? -0.20 : 0.20;
       return grasp_from_above(w, agent, barrier, Eigen::Vector3d(end, 0, 0.063), true);
     };
-    return std::vector<script_step>{
-        // RoboFactory moves straight to the grasps; the open fingers would sweep through the
-        // bar on the way, so both come down from 5 cm above.
-        {"both move above their grasps (+0.05)",
-         [=](executor& x) {
-           x.move({{0, raised(grasp(x.state(), 0), 0.05)}, {1, raised(grasp(x.state(), 1), 0.05)}});
-         }},
-        {"both descend to their grasps",
-         [=](executor& x) {
-           x.move({{0, grasp(x.state(), 0)}, {1, grasp(x.state(), 1)}});
-         }},
-        {"both close",
-         [](executor& x) {
-           x.close({0, 1});
-         }},
-        {"both lift +0.2",
-         [](executor& x) {
-           x.move({{0, raised(x.tcp(0), 0.2)}, {1, raised(x.tcp(1), 0.2)}});
-         }},
-        {"both close again (idle, 20 steps)",
-         [](executor& x) {
-           x.close({0, 1});
+    // RoboFactory moves straight to the grasps; the open fingers would sweep through the bar on
+    // the way, so each arm comes down from 5 cm above.
+    const auto grip = [=](std::size_t agent) {
+      const std::string who = world::agent_name(agent);
+      return std::vector<script_step>{
+          {who + " move above its grasp (+0.05)",
+           [=](executor& x) {
+             x.move({{agent, raised(grasp(x.state(), agent), 0.05)}});
+           }},
+          {who + " descend to its grasp",
+           [=](executor& x) {
+             x.move({{agent, grasp(x.state(), agent)}});
+           }},
+          {who + " close", [=](executor& x) { x.close({agent}); }},
+      };
+    };
+    solution_structure s;
+    s.segments = {
+        {"panda-0 grips its end", {0}, {}, {{"p1"}}, grip(0)},
+        {"panda-1 grips its end", {1}, {}, {{"p2"}}, grip(1)},
+        {"both lift the barrier",
+         {0, 1},
+         {"p3"},
+         {{"p4"}},
+         {
+             // One move for both: the two-handed barrier needs them in lock-step.
+             {"both lift +0.2",
+              [](executor& x) {
+                x.move({{0, raised(x.tcp(0), 0.2)}, {1, raised(x.tcp(1), 0.2)}});
+              }},
+             {"both close again (idle, 20 steps)",
+              [](executor& x) {
+                x.close({0, 1});
+              }},
          }},
     };
+    s.schedule = {{0, 1}, {2}};
+    s.derived = {{"p3", "p1 & p2"}};
+    return s;
+  };
+  t.variants = {
+      {"panda0_first", t.formula + " & (!p2 U p1)",
+       "panda-0 grips the barrier before panda-1 does"},
+      {"panda1_first", t.formula + " & (!p1 U p2)",
+       "panda-1 grips the barrier before panda-0 does"},
   };
   t.notes =
       "Barrier proxy: a bar 0.50 × 0.04 × 0.10 m (long axis = local x, about world y at yaw "

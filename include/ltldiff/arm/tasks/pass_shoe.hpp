@@ -61,59 +61,77 @@ namespace ltldiff::arm::tasks {
          return xy_within(c.object_point(shoe), goal_point(c), 0.1);
        }},
   };
-  t.solution = [hand_off] {
+  t.structure = [hand_off] {
     // Top-down at the shoe's centre across its 0.06 width, the TCP 0.03 below its top (the
     // hand, 0.045 above the TCP, clears it).
     const auto grasp = [](const world& w, std::size_t agent) {
       return grasp_from_above(w, agent, shoe, Eigen::Vector3d(0, 0, 0.005), true);
     };
-    return std::vector<script_step>{
-        {"panda-0 move above the grasp (+0.12)",
-         [=](executor& x) {
-           x.move({{0, raised(grasp(x.state(), 0), 0.12)}});
+    solution_structure s;
+    s.segments = {
+        {"panda-0 takes the shoe to the hand-off point",
+         {0},
+         {},
+         {{"p1"}, {"p2"}},
+         {
+             {"panda-0 move above the grasp (+0.12)",
+              [=](executor& x) {
+                x.move({{0, raised(grasp(x.state(), 0), 0.12)}});
+              }},
+             {"panda-0 descend to the grasp",
+              [=](executor& x) {
+                x.move({{0, grasp(x.state(), 0)}});
+              }},
+             {"panda-0 close", [](executor& x) { x.close({0}); }},
+             {"panda-0 lift +0.05",
+              [](executor& x) {
+                x.move({{0, raised(x.tcp(0), 0.05)}});
+              }},
+             {"panda-0 move to the hand-off point (0, 0)",
+              [=](executor& x) {
+                x.move({{0, carry_to(x.state(), 0, shoe, hand_off)}});
+              }},
+             {"panda-0 open", [](executor& x) { x.open({0}); }},
+             // RoboFactory's pose1[:2] −= 0.15: away from (0, 0) on both axes, out of panda-1's
+             // way (straight back toward the base, the hand meets panda-1's wrist).
+             {"panda-0 retreat (xy −= 0.15, z = 0.30)",
+              [](executor& x) {
+                frame<> f = x.tcp(0);
+                f.translation += Eigen::Vector3d(-0.15, -0.15, 0);
+                f.translation.z() = 0.30;
+                x.move({{0, f}});
+              }},
          }},
-        {"panda-0 descend to the grasp",
-         [=](executor& x) {
-           x.move({{0, grasp(x.state(), 0)}});
-         }},
-        {"panda-0 close", [](executor& x) { x.close({0}); }},
-        {"panda-0 lift +0.05",
-         [](executor& x) {
-           x.move({{0, raised(x.tcp(0), 0.05)}});
-         }},
-        {"panda-0 move to the hand-off point (0, 0)",
-         [=](executor& x) {
-           x.move({{0, carry_to(x.state(), 0, shoe, hand_off)}});
-         }},
-        {"panda-0 open", [](executor& x) { x.open({0}); }},
-        // RoboFactory's pose1[:2] −= 0.15: away from (0, 0) on both axes, out of panda-1's
-        // way (straight back toward the base, the hand meets panda-1's wrist).
-        {"panda-0 retreat (xy −= 0.15, z = 0.30)",
-         [](executor& x) {
-           frame<> f = x.tcp(0);
-           f.translation += Eigen::Vector3d(-0.15, -0.15, 0);
-           f.translation.z() = 0.30;
-           x.move({{0, f}});
-         }},
-        {"panda-1 move above the grasp (+0.12)",
-         [=](executor& x) {
-           x.move({{1, raised(grasp(x.state(), 1), 0.12)}});
-         }},
-        {"panda-1 descend to the grasp",
-         [=](executor& x) {
-           x.move({{1, grasp(x.state(), 1)}});
-         }},
-        {"panda-1 close", [](executor& x) { x.close({1}); }},
-        {"panda-1 lift +0.05",
-         [](executor& x) {
-           x.move({{1, raised(x.tcp(1), 0.05)}});
-         }},
-        {"panda-1 move to the goal centre",
-         [=](executor& x) {
-           x.move({{1, carry_to(x.state(), 1, shoe, x.state().goal("goal").centre)}});
-         }},
-        {"panda-1 open", [](executor& x) { x.open({1}); }},
-    };
+        {"panda-1 takes the shoe to the goal",
+         {1},
+         {"p2"},
+         {{"p3"}, {"p4"}},
+         {
+             {"panda-1 move above the grasp (+0.12)",
+              [=](executor& x) {
+                x.move({{1, raised(grasp(x.state(), 1), 0.12)}});
+              }},
+             {"panda-1 descend to the grasp",
+              [=](executor& x) {
+                x.move({{1, grasp(x.state(), 1)}});
+              }},
+             {"panda-1 close", [](executor& x) { x.close({1}); }},
+             {"panda-1 lift +0.05",
+              [](executor& x) {
+                x.move({{1, raised(x.tcp(1), 0.05)}});
+              }},
+             {"panda-1 move to the goal centre",
+              [=](executor& x) {
+                x.move({{1, carry_to(x.state(), 1, shoe, x.state().goal("goal").centre)}});
+              }},
+             {"panda-1 open", [](executor& x) { x.open({1}); }},
+         }}};
+    s.schedule = {{0}, {1}};
+    return s;
+  };
+  // The hand-off fixes the order of the two arms' parts; a variant adds a constraint instead.
+  t.variants = {
+      {"stays_at_goal", t.formula + " & G(p4 -> G p4)", "once at the goal, the shoe stays there"},
   };
   t.notes =
       "Shoe proxy: a box 0.22 × 0.06 × 0.07 m with its origin at the centre, grasped top-down "

@@ -67,6 +67,10 @@ namespace ltldiff::arm::tasks {
     s.schedule = {{0}, {1}};
     return s;
   };
+  t.variants = {
+      {"keeps_hold", t.formula + " & G(p3 -> G p2)",
+       "once at the target height, the meat stays held and lifted"},
+  };
   t.notes =
       "Meat proxy: a box 0.10 × 0.05 × 0.03 m with its origin at the bottom, grasped top-down "
       "at its centre across the 0.05 m width; its 10° tilt is dropped. The script comes down "

@@ -70,7 +70,7 @@ namespace ltldiff::arm::tasks {
          return xy_within(c.object_point(meat), c.object_point(pot), 0.05);
        }},
   };
-  t.solution = [] {
+  t.structure = [] {
     // The meat top-down across its 0.05 width, 0.03 from its centre toward panda-0 along its
     // long axis: carried with its centre over the pot, the TCP then stays within reach.
     const auto meat_grasp = [](const world& w) {
@@ -84,38 +84,73 @@ namespace ltldiff::arm::tasks {
       return top_down(pose.apply(Eigen::Vector3d(0, 0, 0.03)),
                       nearest_closing_yaw(w, 1, yaw_of(pose.rotation)));
     };
-    return std::vector<script_step>{
-        {"panda-0 above the meat (+0.15), panda-1 above the lid knob (+0.20)",
-         [=](executor& x) {
-           x.move({{0, raised(meat_grasp(x.state()), 0.15)},
-                   {1, raised(knob_grasp(x.state()), 0.20)}});
+    solution_structure s;
+    s.segments = {
+        {"panda-0 picks up the meat",
+         {0},
+         {},
+         {{"p2"}},
+         {
+             {"panda-0 above the meat (+0.15)",
+              [=](executor& x) {
+                x.move({{0, raised(meat_grasp(x.state()), 0.15)}});
+              }},
+             {"panda-0 descend to the meat",
+              [=](executor& x) {
+                x.move({{0, meat_grasp(x.state())}});
+              }},
+             {"panda-0 close", [](executor& x) { x.close({0}); }},
+             {"panda-0 lift +0.15",
+              [](executor& x) {
+                x.move({{0, raised(x.tcp(0), 0.15)}});
+              }},
          }},
-        {"both descend to their grasps",
-         [=](executor& x) {
-           x.move({{0, meat_grasp(x.state())}, {1, knob_grasp(x.state())}});
+        {"panda-1 lifts the lid",
+         {1},
+         {},
+         {{"p1"}},
+         {
+             {"panda-1 above the lid knob (+0.20)",
+              [=](executor& x) {
+                x.move({{1, raised(knob_grasp(x.state()), 0.20)}});
+              }},
+             {"panda-1 descend to the knob",
+              [=](executor& x) {
+                x.move({{1, knob_grasp(x.state())}});
+              }},
+             {"panda-1 close", [](executor& x) { x.close({1}); }},
+             // The lid is also drawn 0.2 back toward panda-1, out of panda-0's way over the pot.
+             {"panda-1 lifts the lid +0.30 and draws it back 0.2",
+              [](executor& x) {
+                x.move({{1, shifted(x.tcp(1), Eigen::Vector3d(0, 0.2, 0.3))}});
+              }},
          }},
-        {"both close",
-         [](executor& x) {
-           x.close({0, 1});
+        {"panda-0 drops the meat into the pot",
+         {0},
+         {"p1", "p2"},
+         {{"p4"}, {"p3"}},
+         {
+             // The meat's origin (its bottom) 3 cm above the rim, 0.02 from the pot's centre
+             // toward panda-0 (the centre itself lies beyond its reach for part of the range).
+             {"panda-0 moves the meat over the pot centre",
+              [](executor& x) {
+                const world& w = x.state();
+                const Eigen::Vector2d c = w.object(pot).pose.translation.head<2>();
+                const Eigen::Vector2d to_base = (base_xy(w, 0) - c).normalized();
+                const Eigen::Vector2d p = c + 0.02 * to_base;
+                x.move({{0, placing(w, 0, meat, Eigen::Vector3d(p.x(), p.y(), rim + 0.03))}});
+              }},
+             {"panda-0 open", [](executor& x) { x.open({0}); }},
          }},
-        // The lid is also drawn 0.2 back toward panda-1, out of panda-0's way over the pot.
-        {"panda-0 lifts +0.15, panda-1 lifts the lid +0.30 and draws it back 0.2",
-         [](executor& x) {
-           x.move(
-               {{0, raised(x.tcp(0), 0.15)}, {1, shifted(x.tcp(1), Eigen::Vector3d(0, 0.2, 0.3))}});
-         }},
-        // The meat's origin (its bottom) 3 cm above the rim, 0.02 from the pot's centre toward
-        // panda-0 (the centre itself lies beyond its reach for part of the range).
-        {"panda-0 moves the meat over the pot centre",
-         [](executor& x) {
-           const world& w = x.state();
-           const Eigen::Vector2d c = w.object(pot).pose.translation.head<2>();
-           const Eigen::Vector2d to_base = (base_xy(w, 0) - c).normalized();
-           const Eigen::Vector2d p = c + 0.02 * to_base;
-           x.move({{0, placing(w, 0, meat, Eigen::Vector3d(p.x(), p.y(), rim + 0.03))}});
-         }},
-        {"panda-0 open", [](executor& x) { x.open({0}); }},
     };
+    s.schedule = {{0, 1}, {2}};
+    return s;
+  };
+  t.variants = {
+      {"lid_first", t.formula + " & (!p2 U p1)",
+       "panda-1 lifts the lid before panda-0 takes the meat"},
+      {"food_first", t.formula + " & (!p1 U p2)",
+       "panda-0 takes the meat before panda-1 lifts the lid"},
   };
   t.notes =
       "Pot proxy: a fixed body of five boxes (0.01 floor, walls 0.015 thick and 0.12 high, "

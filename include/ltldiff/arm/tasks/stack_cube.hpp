@@ -38,34 +38,51 @@ namespace ltldiff::arm::tasks {
          return coordinate(c.object_point(a), 2) - coordinate(c.object_point(b), 2);
        }},
   };
-  t.solution = [] {
-    return std::vector<script_step>{
-        // RoboFactory's move(g − 0.02 z) would put the TCP at table height, the fingertips
-        // 9 mm below it in the table; the script comes down from 5 cm above instead.
-        {"move above cubeA",
-         [](executor& x) {
-           x.move({{0, raised(cube_grasp(x.state(), 0, a), 0.05)}});
+  t.structure = [] {
+    solution_structure s;
+    s.segments = {
+        {"panda-0 grasps cubeA",
+         {0},
+         {},
+         {{"p1"}},
+         {
+             // RoboFactory's move(g − 0.02 z) would put the TCP at table height, the fingertips
+             // 9 mm below it in the table; the script comes down from 5 cm above instead.
+             {"move above cubeA",
+              [](executor& x) {
+                x.move({{0, raised(cube_grasp(x.state(), 0, a), 0.05)}});
+              }},
+             {"descend to cubeA",
+              [](executor& x) {
+                x.move({{0, cube_grasp(x.state(), 0, a)}});
+              }},
+             {"close", [](executor& x) { x.close({0}); }},
          }},
-        {"descend to cubeA",
-         [](executor& x) {
-           x.move({{0, cube_grasp(x.state(), 0, a)}});
-         }},
-        {"close", [](executor& x) { x.close({0}); }},
-        // RoboFactory moves straight to the stack pose, which can drag A through B; lifting
-        // first keeps it clear.
-        {"lift +0.1",
-         [](executor& x) {
-           x.move({{0, raised(x.tcp(0), 0.1)}});
-         }},
-        // RoboFactory's stack(g, B) + 0.02 z: A's centre 0.02 above its stacked height.
-        {"move cubeA above cubeB",
-         [](executor& x) {
-           const Eigen::Vector3d at =
-               x.state().object(b).pose.translation + Eigen::Vector3d(0, 0, 0.06);
-           x.move({{0, placing(x.state(), 0, a, at)}});
-         }},
-        {"open", [](executor& x) { x.open({0}); }},
-    };
+        {"panda-0 stacks cubeA on cubeB",
+         {0},
+         {"p1"},
+         {{"p4"}, {"p3"}, {"p2", "!p1"}},
+         {
+             // RoboFactory moves straight to the stack pose, which can drag A through B; lifting
+             // first keeps it clear.
+             {"lift +0.1",
+              [](executor& x) {
+                x.move({{0, raised(x.tcp(0), 0.1)}});
+              }},
+             // RoboFactory's stack(g, B) + 0.02 z: A's centre 0.02 above its stacked height.
+             {"move cubeA above cubeB",
+              [](executor& x) {
+                const Eigen::Vector3d at =
+                    x.state().object(b).pose.translation + Eigen::Vector3d(0, 0, 0.06);
+                x.move({{0, placing(x.state(), 0, a, at)}});
+              }},
+             {"open", [](executor& x) { x.open({0}); }},
+         }}};
+    s.schedule = {{0}, {1}};
+    return s;
+  };
+  t.variants = {
+      {"stays_stacked", t.formula + " & G(p2 -> G p2)", "once stacked, cubeA stays on cubeB"},
   };
   t.notes =
       "Cubes: boxes 0.04 m on a side with the origin at the centre (exact). The script comes "

@@ -59,54 +59,79 @@ namespace ltldiff::arm::tasks {
          return coordinate(c.object_point(b), 2) - coordinate(c.object_point(a), 2);
        }},
   };
-  t.solution = [] {
+  t.structure = [] {
     const auto lifted = std::make_shared<pose_memory>();
-    return std::vector<script_step>{
-        // RoboFactory's move(g − 0.02 z) would put the fingertips into the table; the arms
-        // come down from 5 cm above instead.
-        {"both move above their cubes",
-         [](executor& x) {
-           const world& w = x.state();
-           x.move({{0, raised(cube_grasp(w, 0, a), 0.05)}, {1, raised(cube_grasp(w, 1, b), 0.05)}});
-         }},
-        {"both descend to their cubes",
-         [](executor& x) {
-           const world& w = x.state();
-           x.move({{0, cube_grasp(w, 0, a)}, {1, cube_grasp(w, 1, b)}});
-         }},
-        {"both close",
-         [](executor& x) {
-           x.close({0, 1});
-         }},
-        // RoboFactory lifts +0.2; at that height the waiting arm's hand is in reach of the
-        // other's wrist over the goal, and the line back from the goal drags panda-0's open
-        // fingers through cubeA. +0.3 clears both.
-        {"both lift +0.3",
-         [=](executor& x) {
-           x.move({{0, raised(x.tcp(0), 0.3)}, {1, raised(x.tcp(1), 0.3)}});
-           lifted->remember(x, 0);
-         }},
-        // RoboFactory's stack(gA, goal) aims at goal.x + 0.05 at z 0.001 (the disc's local z is
-        // world +x); the mirror puts cubeA at the goal's centre, released 5 mm above the table.
-        {"panda-0 move cubeA to the goal",
-         [](executor& x) {
-           const Eigen::Vector2d g = x.state().goal("goal").centre;
-           x.move({{0, placing(x.state(), 0, a, Eigen::Vector3d(g.x(), g.y(), 0.02 + 0.005))}});
-         }},
-        {"panda-0 open", [](executor& x) { x.open({0}); }},
-        {"panda-0 back to its lifted pose",
-         [=](executor& x) {
-           x.move({{0, lifted->recall(x, 0)}});
-         }},
-        // RoboFactory's stack(gB, A): 0.05 above cubeA's centre, 0.01 above the stacked height.
-        {"panda-1 move cubeB onto cubeA",
-         [](executor& x) {
-           const Eigen::Vector3d at =
-               x.state().object(a).pose.translation + Eigen::Vector3d(0, 0, 0.05);
-           x.move({{1, placing(x.state(), 1, b, at)}});
-         }},
-        {"panda-1 open", [](executor& x) { x.open({1}); }},
+    // RoboFactory's move(g − 0.02 z) would put the fingertips into the table; each arm comes
+    // down from 5 cm above its cube instead. RoboFactory lifts +0.2; at that height the waiting
+    // arm's hand is in reach of the other's wrist over the goal, and the line back from the goal
+    // drags panda-0's open fingers through cubeA. +0.3 clears both.
+    const auto pick = [](std::size_t agent, std::size_t cube) {
+      const std::string who = world::agent_name(agent);
+      const std::string name = cube == a ? "cubeA" : "cubeB";
+      return std::vector<script_step>{
+          {who + " move above " + name,
+           [=](executor& x) {
+             x.move({{agent, raised(cube_grasp(x.state(), agent, cube), 0.05)}});
+           }},
+          {who + " descend to " + name,
+           [=](executor& x) {
+             x.move({{agent, cube_grasp(x.state(), agent, cube)}});
+           }},
+          {who + " close", [=](executor& x) { x.close({agent}); }},
+          {who + " lift +0.3",
+           [=](executor& x) {
+             x.move({{agent, raised(x.tcp(agent), 0.3)}});
+           }},
+      };
     };
+    std::vector<script_step> bring_a = pick(0, a);
+    bring_a.back().run = [=](executor& x) {
+      x.move({{0, raised(x.tcp(0), 0.3)}});
+      lifted->remember(x, 0);
+    };
+    bring_a.insert(
+        bring_a.end(),
+        {
+            // RoboFactory's stack(gA, goal) aims at goal.x + 0.05 at z 0.001 (the disc's local z
+            // is world +x); the mirror puts cubeA at the goal's centre, released 5 mm above the
+            // table.
+            {"panda-0 move cubeA to the goal",
+             [](executor& x) {
+               const Eigen::Vector2d g = x.state().goal("goal").centre;
+               x.move({{0, placing(x.state(), 0, a, Eigen::Vector3d(g.x(), g.y(), 0.02 + 0.005))}});
+             }},
+            {"panda-0 open", [](executor& x) { x.open({0}); }},
+            {"panda-0 back to its lifted pose",
+             [=](executor& x) {
+               x.move({{0, lifted->recall(x, 0)}});
+             }},
+        });
+    solution_structure s;
+    s.segments = {
+        {"panda-0 brings cubeA to the goal", {0}, {}, {{"p1"}}, bring_a},
+        {"panda-1 picks up cubeB", {1}, {}, {{"p2"}}, pick(1, b)},
+        {"panda-1 stacks cubeB on cubeA",
+         {1},
+         {"p1", "p2"},
+         {{"p4", "p5"}, {"p3"}},
+         {
+             // RoboFactory's stack(gB, A): 0.05 above cubeA's centre, 0.01 above the stacked
+             // height.
+             {"panda-1 move cubeB onto cubeA",
+              [](executor& x) {
+                const Eigen::Vector3d at =
+                    x.state().object(a).pose.translation + Eigen::Vector3d(0, 0, 0.05);
+                x.move({{1, placing(x.state(), 1, b, at)}});
+              }},
+             {"panda-1 open", [](executor& x) { x.open({1}); }},
+         }},
+    };
+    s.schedule = {{0, 1}, {2}};
+    return s;
+  };
+  t.variants = {
+      {"a_then_b", t.formula + " & (!p2 U p1)",
+       "panda-1 takes cubeB only once cubeA lies at the goal, released"},
   };
   t.notes =
       "Cubes: boxes 0.04 m on a side with the origin at the centre (exact); cubeB is green in "
