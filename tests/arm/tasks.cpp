@@ -156,7 +156,7 @@ TEST_CASE("a script with a primitive dropped or two swapped is reported violated
       {"two_robots_stack_cube", 8, 7},
       {"camera_alignment", 4, 3},
       {"three_robots_stack_cube", 10, 10},
-      {"take_photo", 7, 6},
+      {"take_photo", 6, 5},
       {"long_pipeline_delivery", 23, 26},
   };
   CHECK(std::size(table) == all_tasks().size());

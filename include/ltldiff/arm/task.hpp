@@ -138,7 +138,6 @@ struct task {
   std::function<bool(const world&)> success;
   // A fresh solution structure (its steps may share state with each other).
   std::function<solution_structure()> structure;
-  std::function<std::vector<script_step>()> solution;  // TRANSITION: tasks not yet structured
   std::string notes;  // what differs from RoboFactory's scene and why
 
   // The paper's formula first, then the variants.
@@ -156,7 +155,7 @@ struct task {
 
 // RoboFactory's scripted solution: the structure's schedule, primitive by primitive.
 [[nodiscard]] inline std::vector<script_step> scripted_solution(const task& t) {
-  return t.structure ? scripted_steps(t.structure()) : t.solution();
+  return scripted_steps(t.structure());
 }
 
 // Which primitives of the solution run: all, all but one, or all with two swapped (the tests'

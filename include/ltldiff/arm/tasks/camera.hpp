@@ -79,18 +79,31 @@ inline constexpr double grasp_inset = 0.03, grasp_depth = 0.03, grasp_tilt = 45 
 
 // ---- scripted solutions ---------------------------------------------------------------------
 
-// The lens centre and axis in the world.
-[[nodiscard]] inline Eigen::Vector3d lens(const world& w) {
-  return w.object(body).pose.apply(lens_centre);
+// The lens centre and axis in the world, for the camera at `pose`.
+[[nodiscard]] inline Eigen::Vector3d lens(const frame<>& pose) {
+  return pose.apply(lens_centre);
 }
-[[nodiscard]] inline Eigen::Vector3d lens_axis(const world& w) {
-  return w.object(body).pose.rotation * lens_direction;
+[[nodiscard]] inline Eigen::Vector3d lens_axis(const frame<>& pose) {
+  return pose.rotation * lens_direction;
 }
-// The point of the lens axis at world x (the axis runs along world x within 1.8°), raised by dz
-// (for a camera about to be lifted by dz).
-[[nodiscard]] inline Eigen::Vector3d on_lens_axis(const world& w, double x, double dz = 0) {
-  const Eigen::Vector3d o = lens(w), a = lens_axis(w);
-  return o + (x - o.x()) / a.x() * a + Eigen::Vector3d(0, 0, dz);
+// The point at world x of the lens axis of the camera at `pose` (the axis runs along world x
+// within 1.8°).
+[[nodiscard]] inline Eigen::Vector3d on_lens_axis(const frame<>& pose, double x) {
+  const Eigen::Vector3d o = lens(pose), a = lens_axis(pose);
+  return o + (x - o.x()) / a.x() * a;
+}
+[[nodiscard]] inline Eigen::Vector3d on_lens_axis(const world& w, double x) {
+  return on_lens_axis(w.object(body).pose, x);
+}
+
+// The camera's pose once panda-0's planned commands are played: it moves rigidly with its
+// holders, which lift it in lock-step. A move planned together with the camera's lift (the
+// scripted schedule plays them at once) aims at the lens axis the lift will leave, one planned
+// after it at the axis as it is.
+[[nodiscard]] inline frame<> planned_pose(const executor& x) {
+  const frame<>& now = x.state().object(body).pose;
+  if (!x.state().holds(0, body)) return now;
+  return x.planned_tcp(0) * x.tcp(0).inverse() * now;
 }
 
 // The grasp of the camera's end toward local −x (end = −1, ≈ world −y, panda-0's) or +x (end =

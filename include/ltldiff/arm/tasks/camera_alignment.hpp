@@ -2,6 +2,7 @@
 // the camera off its pedestal by its two ends while panda-2 lifts the meat in front of its lens.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "ltldiff/arm/tasks/camera.hpp"
@@ -46,33 +47,85 @@ namespace ltldiff::arm::tasks {
        "0.05 − distance from the axis)",
        [](const margin_context& c) { return aligned(c); }},
   };
-  t.solution = [] {
+  t.structure = [] {
     // Every grasp from 0.1 m straight above it.
-    const auto grasps = [](const world& w, double dz) {
-      return std::vector<tcp_target>{{0, raised(grasp(w, 0, -1), dz)},
-                                     {1, raised(grasp(w, 1, +1), dz)},
-                                     {2, raised(meat_grasp(w, 2), dz)}};
+    const auto come_down = [](std::size_t agent, const std::string& what, auto grasp_of) {
+      const std::string who = world::agent_name(agent);
+      return std::vector<script_step>{
+          {who + " above " + what,
+           [=](executor& x) {
+             x.move({{agent, raised(grasp_of(x.state(), agent), 0.1)}});
+           }},
+          {who + " descends to " + what,
+           [=](executor& x) {
+             x.move({{agent, grasp_of(x.state(), agent)}});
+           }},
+      };
     };
-    return std::vector<script_step>{
-        {"all three above their grasps", [=](executor& x) { x.move(grasps(x.state(), 0.1)); }},
-        {"all three descend to their grasps", [=](executor& x) { x.move(grasps(x.state(), 0)); }},
-        {"close panda-0, panda-1 and panda-2",
-         [](executor& x) {
-           x.close({0, 1, 2});
+    const auto camera_end = [](const world& w, std::size_t agent) {
+      return grasp(w, agent, agent == 0 ? -1 : +1);
+    };
+    solution_structure s;
+    s.segments = {
+        {"panda-0 comes down to its camera grasp",
+         {0},
+         {},
+         {},
+         come_down(0, "its grasp", camera_end)},
+        {"panda-1 comes down to its camera grasp",
+         {1},
+         {},
+         {},
+         come_down(1, "its grasp", camera_end)},
+        {"panda-2 comes down to the meat", {2}, {}, {}, come_down(2, "the meat", meat_grasp)},
+        // p3 is both grips at once, and the two-handed camera moves only with both: one close
+        // and one lift for the pair.
+        {"panda-0 and panda-1 grip and lift the camera",
+         {0, 1},
+         {},
+         {{"p3"}, {"p2"}},
+         {
+             {"panda-0 and panda-1 close",
+              [](executor& x) {
+                x.close({0, 1});
+              }},
+             {"panda-0 and panda-1 lift +0.15",
+              [](executor& x) {
+                x.move({{0, raised(x.tcp(0), 0.15)}, {1, raised(x.tcp(1), 0.15)}});
+              }},
          }},
-        {"all lift +0.15",
-         [](executor& x) {
-           x.move({{0, raised(x.tcp(0), 0.15)},
-                   {1, raised(x.tcp(1), 0.15)},
-                   {2, raised(x.tcp(2), 0.15)}});
-         }},
-        {"panda-2 brings the meat onto the lens axis",
-         [](executor& x) {
-           frame<> to = x.tcp(2);
-           to.translation = on_lens_axis(x.state(), to.translation.x());
-           x.move({{2, to}});
+        // Aimed at the lifted camera's lens axis (p2). Lifted earlier, the meat would pass in
+        // front of the lower lens before meat.z > 0.2, aligned too soon. Rising from 0.11 below
+        // the axis, the meat passes 0.2 (p1) before it comes within 0.05 of the axis (p4), or in
+        // the same state when one step covers both.
+        {"panda-2 grasps the meat and holds it in front of the lens",
+         {2},
+         {"p2"},
+         {{"p1"}, {"p4"}},
+         {
+             {"panda-2 closes", [](executor& x) { x.close({2}); }},
+             {"panda-2 lifts +0.15",
+              [](executor& x) {
+                x.move({{2, raised(x.tcp(2), 0.15)}});
+              }},
+             {"panda-2 brings the meat onto the lens axis",
+              [](executor& x) {
+                frame<> to = x.tcp(2);
+                to.translation = on_lens_axis(x.state(), to.translation.x());
+                x.move({{2, to}});
+              }},
          }},
     };
+    // RoboFactory's order: all three above their grasps, down to them, the three closes at
+    // once, the three lifts at once, then the meat onto the lens axis.
+    s.schedule = {{0, 1, 2}, {3, 4}};
+    return s;
+  };
+  t.variants = {
+      {"camera_held", t.formula + " & G(p3 -> G p3) & G(p2 -> G p2)",
+       "once gripped by both arms and lifted, the camera is neither let go nor lowered"},
+      {"stays_aligned", t.formula + " & G(p4 -> G p4)",
+       "once aligned, the meat stays in front of the lens to the end"},
   };
   t.notes =
       "Pedestal: a fixed 0.12 m cube, top at z = 0.09. Camera proxy (the mesh is unavailable): a "

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "ltldiff/arm/tasks/common.hpp"
 
@@ -60,7 +62,7 @@ namespace ltldiff::arm::tasks {
                     held_by_none(c, shoe));
        }},
   };
-  t.solution = [] {
+  t.structure = [] {
     // Beyond this horizontal distance from the base (m), a top-down grasp 0.12 below its
     // approach, or a carry, is near the edge of the Panda's reach.
     constexpr double reach = 0.75;
@@ -80,9 +82,11 @@ namespace ltldiff::arm::tasks {
     const std::array<Eigen::Vector2d, 4> hand_off{
         Eigen::Vector2d::Zero(), Eigen::Vector2d(-0.2, -0.6), Eigen::Vector2d(-0.2, 0.0),
         Eigen::Vector2d(-0.2, 0.6)};
-    std::vector<script_step> steps;
-    for (std::size_t agent : {3, 2, 1, 0}) {
+    // One arm's seven primitives: grasp, lift, carry to its hand-off point (panda-0: the goal),
+    // set the shoe down and retreat over its own side, out of the next arm's way.
+    const auto stage = [=](std::size_t agent) {
       const std::string who = world::agent_name(agent);
+      std::vector<script_step> steps;
       steps.push_back({who + " move above the grasp (+0.12)", [=](executor& x) {
                          x.move({{agent, raised(grasp(x.state(), agent), 0.12)}});
                        }});
@@ -116,8 +120,34 @@ namespace ltldiff::arm::tasks {
                          f.translation.z() = 0.35;
                          x.move({{agent, f}});
                        }});
-    }
-    return steps;
+      return steps;
+    };
+    // The propositions see panda-3, panda-2 and panda-0 (latches), not panda-1: nothing tells
+    // that panda-1 has set the shoe down for panda-0, so panda-1's stage and panda-0's form one
+    // segment of both arms, played in turn.
+    std::vector<script_step> last_two = stage(1);
+    for (script_step& step : stage(0)) last_two.push_back(std::move(step));
+    solution_structure s;
+    s.segments = {
+        {"panda-3 picks up the shoe and sets it down for panda-2", {3}, {}, {{"p1"}}, stage(3)},
+        {"panda-2 passes the shoe on to panda-1", {2}, {"p1"}, {{"p2"}}, stage(2)},
+        // panda-0's release makes p4 (it let go) and p5 (the shoe resting in the goal) true in
+        // the same state.
+        {"panda-1 passes the shoe to panda-0, which puts it in the goal",
+         {1, 0},
+         {"p2"},
+         {{"p3"}, {"p4", "p5"}},
+         std::move(last_two)},
+    };
+    // RoboFactory's order: one arm at a time, panda-3 to panda-0.
+    s.schedule = {{0}, {1}, {2}};
+    return s;
+  };
+  // The shoe passes through the arms in turn, so no formula over these propositions can
+  // reorder them; the variant adds a constraint on the delivery.
+  t.variants = {
+      {"delivered_stays", t.formula + " & G(p5 -> G p5)",
+       "once delivered, the shoe stays in the goal, resting, to the end"},
   };
   t.notes =
       "Shoe proxy as in Pass Shoe (0.22 × 0.06 × 0.07 m box, origin at the centre), grasped "

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "ltldiff/arm/tasks/common.hpp"
 
@@ -100,53 +101,85 @@ inline constexpr double hammer_yaw = pi / 2;
        "‖functional point − cube's top-face centre‖ < 0.025 (the success check)",
        [=](const margin_context& c) { return 0.025 - distance(head(c), cube_top(c)); }},
   };
-  t.solution = [] {
+  t.structure = [] {
     const auto grasp = [](const world& w) {
       return grasp_from_above(w, 0, hammer, d::grasp_point(w, hammer, cube_index), true);
     };
-    return std::vector<script_step>{
-        {"move to the pre-grasp",
-         [=](executor& x) {
-           x.move({{0, raised(grasp(x.state()), 0.05)}});
+    solution_structure s;
+    s.segments = {
+        // p1 turns true as the TCP reaches the pre-grasp (0.05 from the handle's axis), p2 at
+        // the close.
+        {"panda-0 grasps the hammer",
+         {0},
+         {},
+         {{"p1"}, {"p2"}},
+         {
+             {"move to the pre-grasp",
+              [=](executor& x) {
+                x.move({{0, raised(grasp(x.state()), 0.05)}});
+              }},
+             {"descend to the handle",
+              [=](executor& x) {
+                x.move({{0, grasp(x.state())}});
+              }},
+             {"close", [](executor& x) { x.close({0}); }},
          }},
-        {"descend to the handle",
-         [=](executor& x) {
-           x.move({{0, grasp(x.state())}});
+        {"panda-0 brings the head over the cube",
+         {0},
+         {"p2"},
+         {{"p3"}},
+         {
+             {"lift +0.2",
+              [](executor& x) {
+                x.move({{0, raised(x.tcp(0), 0.2)}});
+              }},
+             // RoboFactory solves for the pose that puts the functional point 0.05 above the
+             // cube and tries 8 yaws about it; here the TCP stays top-down and turns by k · 45°
+             // from its present heading, the first that plans in order of the turn's size.
+             {"move the head above the cube",
+              [](executor& x) {
+                const world& w = x.state();
+                const Eigen::Vector3d at =
+                    w.object(cube_index).pose.apply(Eigen::Vector3d(0, 0, 0.02 + 0.05));
+                const Eigen::Vector3d y = x.tcp(0).rotation.col(1);
+                const double heading = std::atan2(y.y(), y.x());
+                std::vector<std::vector<tcp_target>> candidates;
+                for (int k : {0, 1, -1, 2, -2, 3, -3, 4}) {
+                  const frame<> turn = top_down(Eigen::Vector3d::Zero(), heading + k * pi / 4);
+                  candidates.push_back(
+                      {{0, placing(w, 0, hammer, at, turn.rotation, d::functional_point)}});
+                }
+                move_first_plannable(x, candidates);
+              }},
          }},
-        {"close", [](executor& x) { x.close({0}); }},
-        {"lift +0.2",
-         [](executor& x) {
-           x.move({{0, raised(x.tcp(0), 0.2)}});
+        // The head comes straight down, so p3 (xy over the cube, no lower bound on height above
+        // it) holds throughout and p4 turns true near the end.
+        {"panda-0 strikes the cube",
+         {0},
+         {"p3"},
+         {{"p4"}},
+         {
+             // RoboFactory descends 0.05 and the physics stops the head on the cube; a kinematic
+             // head would pass into it, so it stops 2 mm above the top.
+             {"strike: descend onto the cube",
+              [](executor& x) {
+                const world& w = x.state();
+                const Eigen::Vector3d at =
+                    w.object(cube_index).pose.apply(Eigen::Vector3d(0, 0, 0.02 + 0.002));
+                x.move({{0, placing(w, 0, hammer, at, d::functional_point)}});
+              }},
+             {"hold (RoboFactory's idle close)", [](executor& x) { x.hold(20); }},
          }},
-        // RoboFactory solves for the pose that puts the functional point 0.05 above the cube
-        // and tries 8 yaws about it; here the TCP stays top-down and turns by k · 45° from its
-        // present heading, the first that plans in order of the turn's size.
-        {"move the head above the cube",
-         [](executor& x) {
-           const world& w = x.state();
-           const Eigen::Vector3d at =
-               w.object(cube_index).pose.apply(Eigen::Vector3d(0, 0, 0.02 + 0.05));
-           const Eigen::Vector3d y = x.tcp(0).rotation.col(1);
-           const double heading = std::atan2(y.y(), y.x());
-           std::vector<std::vector<tcp_target>> candidates;
-           for (int k : {0, 1, -1, 2, -2, 3, -3, 4}) {
-             const frame<> turn = top_down(Eigen::Vector3d::Zero(), heading + k * pi / 4);
-             candidates.push_back(
-                 {{0, placing(w, 0, hammer, at, turn.rotation, d::functional_point)}});
-           }
-           move_first_plannable(x, candidates);
-         }},
-        // RoboFactory descends 0.05 and the physics stops the head on the cube; a kinematic
-        // head would pass into it, so it stops 2 mm above the top.
-        {"strike: descend onto the cube",
-         [](executor& x) {
-           const world& w = x.state();
-           const Eigen::Vector3d at =
-               w.object(cube_index).pose.apply(Eigen::Vector3d(0, 0, 0.02 + 0.002));
-           x.move({{0, placing(w, 0, hammer, at, d::functional_point)}});
-         }},
-        {"hold (RoboFactory's idle close)", [](executor& x) { x.hold(20); }},
     };
+    s.schedule = {{0}, {1}, {2}};
+    return s;
+  };
+  // One arm: no order between agents to vary; the variants add constraints on how it works.
+  t.variants = {
+      {"keeps_grasp", t.formula + " & G(p2 -> G p2)", "once grasped, the hammer is never let go"},
+      {"strikes_from_above", t.formula + " & G(!p3 -> X !p4)",
+       "the head is over the cube for at least one state before it strikes (no swipe in from "
+       "the side)"},
   };
   t.notes =
       "Hammer proxy: a T of two boxes in one object — a handle 0.20 × 0.03 × 0.03 m along its "

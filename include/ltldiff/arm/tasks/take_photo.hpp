@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -98,49 +99,107 @@ inline constexpr double press_height = 0.01;
        "camera's top (pressed, not below it): the smallest margin",
        [](const margin_context& c) { return photo_taken(c); }},
   };
-  t.solution = [] {
+  t.structure = [] {
     // panda-3's TCP over the shutter point, `dz` above the camera's top, closing along world x.
     const auto over_shutter = [](const world& w, double dz) {
       Eigen::Vector3d p = w.object(body).pose.translation + shutter_offset;
       p.z() = w.top(body) + dz;
       return top_down(p, nearest_closing_yaw(w, 3, 0, true));
     };
-    return std::vector<script_step>{
-        {"panda-0 and panda-1 above the camera grasps, panda-2 above the meat",
-         [](executor& x) {
-           const world& w = x.state();
-           x.move({{0, raised(grasp(w, 0, -1), 0.1)},
-                   {1, raised(grasp(w, 1, +1), 0.1)},
-                   {2, raised(meat_grasp(w, 2), 0.1)}});
+    // Every grasp of panda-0, panda-1 and panda-2 from 0.1 m straight above it.
+    const auto come_down = [](std::size_t agent, const std::string& what, auto grasp_of) {
+      const std::string who = world::agent_name(agent);
+      return std::vector<script_step>{
+          {who + " above " + what,
+           [=](executor& x) {
+             x.move({{agent, raised(grasp_of(x.state(), agent), 0.1)}});
+           }},
+          {who + " descends to " + what,
+           [=](executor& x) {
+             x.move({{agent, grasp_of(x.state(), agent)}});
+           }},
+      };
+    };
+    const auto camera_end = [](const world& w, std::size_t agent) {
+      return grasp(w, agent, agent == 0 ? -1 : +1);
+    };
+    solution_structure s;
+    s.segments = {
+        {"panda-0 comes down to its camera grasp",
+         {0},
+         {},
+         {},
+         come_down(0, "its grasp", camera_end)},
+        {"panda-1 comes down to its camera grasp",
+         {1},
+         {},
+         {},
+         come_down(1, "its grasp", camera_end)},
+        {"panda-2 comes down to the meat", {2}, {}, {}, come_down(2, "the meat", meat_grasp)},
+        // The two-handed camera moves only with both grips: one close and one lift for the pair.
+        {"panda-0 and panda-1 grip and lift the camera",
+         {0, 1},
+         {},
+         {{"p2"}},
+         {
+             {"panda-0 and panda-1 close",
+              [](executor& x) {
+                x.close({0, 1});
+              }},
+             {"panda-0 and panda-1 lift +0.15",
+              [](executor& x) {
+                x.move({{0, raised(x.tcp(0), 0.15)}, {1, raised(x.tcp(1), 0.15)}});
+              }},
          }},
-        {"panda-0 and panda-1 descend to the camera grasps",
-         [](executor& x) {
-           x.move({{0, grasp(x.state(), 0, -1)}, {1, grasp(x.state(), 1, +1)}});
+        // The meat goes to x = 0.3 on the lifted camera's lens axis (p2), at lens height
+        // (0.275): on the straight line up from the table it passes 0.2 (p1) before it comes
+        // within 0.05 of the axis (p3).
+        {"panda-2 grasps the meat and holds it in front of the lens",
+         {2},
+         {"p2"},
+         {{"p1"}, {"p3"}},
+         {
+             {"panda-2 closes", [](executor& x) { x.close({2}); }},
+             {"panda-2 takes the meat to the lens axis at x = 0.3",
+              [](executor& x) {
+                frame<> to = x.tcp(2);
+                to.translation = on_lens_axis(camera::planned_pose(x), 0.3);
+                x.move({{2, to}});
+              }},
          }},
-        {"panda-2 descends to the meat",
-         [](executor& x) {
-           x.move({{2, meat_grasp(x.state(), 2)}});
+        // Above the lifted camera's top (p2); its empty gripper closed into a finger.
+        {"panda-3 comes over the shutter",
+         {3},
+         {"p2"},
+         {{"p4"}},
+         {
+             {"panda-3 closes its empty gripper", [](executor& x) { x.close({3}); }},
+             {"panda-3 moves 0.03 above the shutter",
+              [=](executor& x) {
+                x.move({{3, over_shutter(x.state(), 0.03)}});
+              }},
          }},
-        {"close panda-0, panda-1 and panda-2",
-         [](executor& x) {
-           x.close({0, 1, 2});
-         }},
-        {"panda-0 and panda-1 lift +0.15, panda-2 takes the meat to the lens axis at x = 0.3",
-         [](executor& x) {
-           frame<> to = x.tcp(2);
-           to.translation = on_lens_axis(x.state(), 0.3, 0.15);
-           x.move({{0, raised(x.tcp(0), 0.15)}, {1, raised(x.tcp(1), 0.15)}, {2, to}});
-         }},
-        {"panda-3 closes its empty gripper", [](executor& x) { x.close({3}); }},
-        {"panda-3 moves 0.03 above the shutter",
-         [=](executor& x) {
-           x.move({{3, over_shutter(x.state(), 0.03)}});
-         }},
-        {"panda-3 presses (descends 0.02)",
-         [=](executor& x) {
-           x.move({{3, over_shutter(x.state(), press_height)}});
+        {"panda-3 presses the shutter",
+         {3},
+         {"p4"},
+         {{"p5"}},
+         {
+             {"panda-3 presses (descends 0.02)",
+              [=](executor& x) {
+                x.move({{3, over_shutter(x.state(), press_height)}});
+              }},
          }},
     };
+    // RoboFactory's order: the three arms above their grasps and down to them, the three closes
+    // at once, the camera's lift with the meat's move to the lens, then panda-3.
+    s.schedule = {{0, 1, 2}, {3, 4}, {5}, {6}};
+    return s;
+  };
+  t.variants = {
+      {"meat_first", t.formula + " & (!p4 U p3)",
+       "panda-3 comes over the shutter only once panda-2 holds the meat in front of the lens"},
+      {"shutter_first", t.formula + " & (!p1 U p4)",
+       "panda-2 raises the meat only once panda-3 is over the shutter"},
   };
   t.notes =
       "Pedestal, camera (two-handed box 0.28 × 0.076 × 0.07 m, origin at its base, yaw 88.24°), "

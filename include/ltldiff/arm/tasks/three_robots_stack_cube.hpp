@@ -4,6 +4,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "ltldiff/arm/tasks/common.hpp"
 
@@ -60,7 +62,7 @@ namespace ltldiff::arm::tasks {
          return min({held_by_none(m, a), held_by_none(m, b), held_by_none(m, c)});
        }},
   };
-  t.solution = [] {
+  t.structure = [] {
     const auto lifted = std::make_shared<pose_memory>();
     // The goal's centre lies 0.80 m from panda-0's and panda-1's bases and 0.85 m from
     // panda-2's, at or past the edge of a top-down TCP's reach (0.80 m at table height,
@@ -82,61 +84,86 @@ namespace ltldiff::arm::tasks {
               x.state().object(below).pose.translation + Eigen::Vector3d(0, 0, 0.05));
       };
     };
-    return std::vector<script_step>{
-        // RoboFactory moves straight to the grasps; a straight path from the rest pose can
-        // sweep the open fingers through a cube's side, so the arms come down from 5 cm above.
-        {"all move above their cubes",
-         [](executor& x) {
-           const world& w = x.state();
-           x.move({{0, raised(cube_grasp(w, 0, a), 0.05)},
-                   {1, raised(cube_grasp(w, 1, b), 0.05)},
-                   {2, raised(cube_grasp(w, 2, c), 0.05)}});
-         }},
-        {"all descend to their cubes",
-         [](executor& x) {
-           const world& w = x.state();
-           x.move({{0, cube_grasp(w, 0, a)}, {1, cube_grasp(w, 1, b)}, {2, cube_grasp(w, 2, c)}});
-         }},
-        {"all close",
-         [](executor& x) {
-           x.close({0, 1, 2});
-         }},
-        // RoboFactory lifts all three +0.5. panda-2 stops 0.1 lower: at equal heights its hand
-        // meets panda-0's, which lies beside it, as panda-0 goes down to the goal and as
-        // panda-2 later comes down past panda-0's lifted pose.
-        {"all lift (panda-0, panda-1 +0.5; panda-2 +0.4)",
-         [=](executor& x) {
-           x.move({{0, raised(x.tcp(0), 0.5)},
-                   {1, raised(x.tcp(1), 0.5)},
-                   {2, raised(x.tcp(2), 0.4)}});
-           lifted->remember(x, 0);
-           lifted->remember(x, 1);
-         }},
+    // RoboFactory moves straight to the grasps; a straight path from the rest pose can sweep
+    // the open fingers through a cube's side, so each arm comes down from 5 cm above. It lifts
+    // all three +0.5; panda-2 stops 0.1 lower: at equal heights its hand meets panda-0's, which
+    // lies beside it, as panda-0 goes down to the goal and as panda-2 later comes down past
+    // panda-0's lifted pose.
+    const auto pick_up = [=](std::size_t agent, std::size_t cube, const std::string& name,
+                             double lift, const std::string& lift_text) {
+      const std::string who = world::agent_name(agent);
+      return std::vector<script_step>{
+          {who + " above " + name,
+           [=](executor& x) {
+             x.move({{agent, raised(cube_grasp(x.state(), agent, cube), 0.05)}});
+           }},
+          {who + " descends to " + name,
+           [=](executor& x) {
+             x.move({{agent, cube_grasp(x.state(), agent, cube)}});
+           }},
+          {who + " closes", [=](executor& x) { x.close({agent}); }},
+          {who + " lifts " + lift_text,
+           [=](executor& x) {
+             x.move({{agent, raised(x.tcp(agent), lift)}});
+             lifted->remember(x, agent);
+           }},
+      };
+    };
+    solution_structure s;
+    // p4 (no cube held) turns false at the first close. The pick-ups run before any cube is
+    // placed, so the releases of cubeA and cubeB leave it false and the release of cubeC, the
+    // last cube held, makes it true, in the state where cubeC settles on cubeB (p3).
+    s.segments = {
+        {"panda-0 picks up cubeA", {0}, {}, {{"!p4"}}, pick_up(0, a, "cubeA", 0.5, "+0.5")},
+        {"panda-1 picks up cubeB", {1}, {}, {{"!p4"}}, pick_up(1, b, "cubeB", 0.5, "+0.5")},
+        {"panda-2 picks up cubeC", {2}, {}, {{"!p4"}}, pick_up(2, c, "cubeC", 0.4, "+0.4")},
         // RoboFactory's stack(gA, goal) aims at goal.x + 0.05 at z 0.001 (the disc's local z is
         // world +x); the mirror puts cubeA at the goal's centre, released 5 mm above the table.
-        {"panda-0 move cubeA to the goal",
-         [=](executor& x) {
-           const Eigen::Vector2d g = x.state().goal("goal").centre;
-           place(x, 0, a, Eigen::Vector3d(g.x(), g.y(), 0.02 + 0.005));
+        {"panda-0 puts cubeA in the goal",
+         {0},
+         {},
+         {{"p1"}},
+         {
+             {"panda-0 move cubeA to the goal",
+              [=](executor& x) {
+                const Eigen::Vector2d g = x.state().goal("goal").centre;
+                place(x, 0, a, Eigen::Vector3d(g.x(), g.y(), 0.02 + 0.005));
+              }},
+             {"panda-0 open", [](executor& x) { x.open({0}); }},
+             {"panda-0 back to its lifted pose",
+              [=](executor& x) {
+                x.move({{0, lifted->recall(x, 0)}});
+              }},
          }},
-        {"panda-0 open", [](executor& x) { x.open({0}); }},
-        {"panda-0 back to its lifted pose",
-         [=](executor& x) {
-           x.move({{0, lifted->recall(x, 0)}});
+        {"panda-1 stacks cubeB on cubeA",
+         {1},
+         {"p1"},
+         {{"p2"}},
+         {
+             {"panda-1 move cubeB onto cubeA", onto(1, b, a)},
+             {"panda-1 open", [](executor& x) { x.open({1}); }},
+             {"panda-1 back to its lifted pose",
+              [=](executor& x) {
+                x.move({{1, lifted->recall(x, 1)}});
+              }},
          }},
-        {"panda-1 move cubeB onto cubeA", onto(1, b, a)},
-        {"panda-1 open", [](executor& x) { x.open({1}); }},
-        {"panda-1 back to its lifted pose",
-         [=](executor& x) {
-           x.move({{1, lifted->recall(x, 1)}});
-         }},
-        {"panda-2 move cubeC onto cubeB", onto(2, c, b)},
-        {"panda-2 open", [](executor& x) { x.open({2}); }},
-        {"all open (idle)",
-         [](executor& x) {
-           x.open({0, 1, 2});
+        {"panda-2 stacks cubeC on cubeB",
+         {2},
+         {"p2"},
+         {{"p3", "p4"}},
+         {
+             {"panda-2 move cubeC onto cubeB", onto(2, c, b)},
+             {"panda-2 open", [](executor& x) { x.open({2}); }},
+             // RoboFactory's final "open all": every gripper is open already, so it only idles.
+             {"panda-2 open again (idle, 20 steps)", [](executor& x) { x.open({2}); }},
          }},
     };
+    s.schedule = {{0, 1, 2}, {3}, {4}, {5}};
+    return s;
+  };
+  t.variants = {
+      {"placed_stays", t.formula + " & G(p1 -> G p1) & G(p2 -> G p2) & G(p3 -> G p3)",
+       "once placed, each cube stays placed: stacking the next one must not disturb it"},
   };
   t.notes =
       "Cubes: boxes 0.04 m on a side with the origin at the centre (exact); the code's cubeB is "
