@@ -26,7 +26,8 @@ include(GNUInstallDirs)
 #   ltldiff::nn          the MLP, optimisers, safetensors     Eigen
 #   ltldiff::trajectory  trajectory traits and predicates     ltlf + Eigen
 #   ltldiff::diffusion   schedules, denoiser, regressor, LTLMAG   nn + trajectory
-#   ltldiff::arm         arm kinematics, collision, the world      Eigen + FCL 0.7 + libccd
+#   ltldiff::arm         arm kinematics, collision, the world, demonstrations
+#                                          Eigen + FCL 0.7 + libccd + nlohmann_json
 #   ltldiff::http        the chat-model backend of spec       spec + cpp-httplib
 #   ltldiff::ltldiff     every component that could be built
 # A component whose dependency is missing is left out (with a message), so a project that
@@ -64,12 +65,13 @@ if(TARGET Eigen3::Eigen)
   ltldiff_component(diffusion ltldiff_nn ltldiff_trajectory)
 endif()
 # The arm world's collision queries run on FCL (over libccd); only this component looks for them.
+# Its demonstration manifests are JSON (nlohmann_json).
 find_package(ccd ${ltldiff_requirement})
 find_package(fcl 0.7 ${ltldiff_requirement})
-if(TARGET Eigen3::Eigen AND TARGET fcl AND TARGET ccd)
-  ltldiff_component(arm ltldiff_ltlf Eigen3::Eigen fcl ccd)
+if(TARGET Eigen3::Eigen AND TARGET fcl AND TARGET ccd AND TARGET nlohmann_json::nlohmann_json)
+  ltldiff_component(arm ltldiff_ltlf Eigen3::Eigen fcl ccd nlohmann_json::nlohmann_json)
 elseif(TARGET Eigen3::Eigen)
-  message(STATUS "ltldiff: FCL 0.7 or libccd not found (libfcl-dev, libccd-dev); no ltldiff::arm target")
+  message(STATUS "ltldiff: FCL 0.7, libccd or nlohmann_json not found (libfcl-dev, libccd-dev, nlohmann-json3-dev); no ltldiff::arm target")
 endif()
 
 # ltldiff::http — the OpenAI-compatible chat model backend (spec/chat_model.hpp), over Debian's

@@ -38,6 +38,8 @@ ltldiff_add_tests(arm_tests arm arm/instantiations.cpp arm/frame.cpp arm/chain.c
   arm/kinematics.cpp arm/panda.cpp arm/ik.cpp arm/shape.cpp arm/collision.cpp arm/world.cpp
   arm/svg.cpp arm/margin.cpp arm/script.cpp)
 ltldiff_add_tests(arm_task_tests arm arm/tasks.cpp)
+ltldiff_add_tests(arm_demo_tests arm arm/demo.cpp)
+ltldiff_add_tests(arm_data_tests arm arm/dataset.cpp)
 
 add_subdirectory(cli)
 

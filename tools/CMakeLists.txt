@@ -4,7 +4,8 @@ add_executable(ltldiff_cli ltldiff/main.cpp ltldiff/args.cpp
   ltldiff/commands/robustness.cpp ltldiff/commands/monitor.cpp ltldiff/commands/dfa.cpp
   ltldiff/commands/equiv.cpp ltldiff/commands/lint.cpp ltldiff/commands/tensors.cpp
   ltldiff/commands/generate.cpp ltldiff/commands/arm.cpp
-  ltldiff/commands/task.cpp)
+  ltldiff/commands/task.cpp
+  ltldiff/commands/gen_data.cpp ltldiff/commands/inspect.cpp ltldiff/commands/render.cpp)
 set_target_properties(ltldiff_cli PROPERTIES OUTPUT_NAME ltldiff)
 target_link_libraries(ltldiff_cli PRIVATE ltldiff::ltlf ltldiff::spec ltldiff::nn ltldiff::arm
                       ltldiff_strict)

@@ -1,11 +1,14 @@
 // ltldiff/arm.hpp — the arm module: serial-chain kinematics (modified DH), the Panda preset,
 // inverse kinematics, convex proxies and collision queries (FCL), the kinematic world, margins
-// with joint gradients, scripted motion, the eleven RoboFactory tasks, and SVG views.
+// with joint gradients, scripted motion, the eleven RoboFactory tasks, SVG views, and
+// demonstration datasets on disk.
 #pragma once
 
 #include "ltldiff/arm/arm_model.hpp"
 #include "ltldiff/arm/chain.hpp"
 #include "ltldiff/arm/collision.hpp"
+#include "ltldiff/arm/dataset.hpp"
+#include "ltldiff/arm/dataset_manifest.hpp"
 #include "ltldiff/arm/frame.hpp"
 #include "ltldiff/arm/fwd.hpp"
 #include "ltldiff/arm/ik.hpp"

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Exercises the ltldiff command line: outputs, exit codes, error messages.
 # usage: cli_test.sh /path/to/ltldiff /path/to/data VERSION (the project's, from CMake)
+#        /path/to/ltldiff_write_sample_dataset (tests/cli/write_sample_dataset.cpp)
 set -u
 bin=$1
 data=$2
 version=$3
+sample=$4
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 failures=0
@@ -274,6 +276,66 @@ expect task-list-extra 2 '' "'task list' takes no task name" -- "$bin" task list
 expect task-show-option 2 '' "are options of 'task run', not 'task show'" -- "$bin" task show pick_meat --json
 expect task-unwritable 2 '' "cannot write SVG file '$tmp/none/x.svg'" -- \
   "$bin" task run pick_meat --svg "$tmp/none/x.svg"
+
+# inspect and render: small datasets of recorded scripted runs (the generator's stand-in).
+"$sample" "$tmp/demos" pick_meat 0 1 2 && "$sample" "$tmp/two" lift_barrier 3 ||
+  { echo "FAIL the sample datasets could not be written"; failures=$((failures + 1)); }
+expect_match inspect-summary 0 "^dataset $tmp/demos: task pick_meat, generator baseline, 1 agent, 3 episodes \(seed 17, dt 0.05 s\)$" -- \
+  "$bin" inspect "$tmp/demos"
+expect_match inspect-variants 0 '^variants: paper 2, paper-again 1$' -- "$bin" inspect "$tmp/demos"
+expect_match inspect-counts 0 '^kept 3 \(success and satisfied\), satisfied 3, success 3; mean attempts 2.00$' -- \
+  "$bin" inspect "$tmp/demos"
+expect_match inspect-episode 0 '^episode_000001  1     paper-again  [0-9]+ +yes +yes +2$' -- "$bin" inspect "$tmp/demos"
+expect_match inspect-json 0 '^\{"dir":".*","task":"pick_meat","generator":"baseline","agents":1,"seed":17,"dt":0.05,.*"episodes":3,"variants":\[\{"name":"paper",.*"episodes":2\},\{"name":"paper-again",.*"kept":3,"satisfied":3,"success":3,"mean_attempts":2.0,"list":\[\{"dir":"episode_000000","seed":0,' -- \
+  "$bin" inspect "$tmp/demos" --json
+# The steps in all are the sum of the episodes' steps.
+total=$("$bin" inspect "$tmp/demos" | sed -n 's/^steps: \([0-9]*\) in all$/\1/p')
+sum=$("$bin" inspect "$tmp/demos" | awk '/^episode_/ {s += $4} END {print s}')
+expect_match inspect-steps-some 0 '^[1-9][0-9]*$' -- echo "$sum"
+expect inspect-steps-total 0 "$sum" '' -- echo "$total"
+expect_match inspect-two-agents 0 '^dataset .*: task lift_barrier, generator baseline, 2 agents, 1 episode ' -- \
+  "$bin" inspect "$tmp/two"
+expect inspect-missing 2 '' "cannot open dataset manifest '$tmp/none/manifest.json': No such file or directory" -- \
+  "$bin" inspect "$tmp/none"
+expect inspect-no-dir 2 '' 'ltldiff inspect: missing argument' -- "$bin" inspect
+cp -r "$tmp/demos" "$tmp/bad"
+sed -i 's/"generator": "baseline"/"generator": 7/' "$tmp/bad/manifest.json"
+expect inspect-mistyped 2 '' "ltldiff inspect: $tmp/bad/manifest.json: generator: expected a string, found 7" -- \
+  "$bin" inspect "$tmp/bad"
+sed -i 's/"generator": 7/"generator": "baseline"/; /"dt":/d' "$tmp/bad/manifest.json"
+expect inspect-missing-field 2 '' "$tmp/bad/manifest.json: missing field 'dt'" -- "$bin" inspect "$tmp/bad"
+rm -rf "$tmp/bad" && cp -r "$tmp/demos" "$tmp/bad"
+cp "$tmp/demos/episode_000002/qpos.npy" "$tmp/bad/episode_000000/qpos.npy"
+expect inspect-shape 2 '' "$tmp/bad/episode_000000/qpos.npy: shape (" -- "$bin" inspect "$tmp/bad"
+rm -rf "$tmp/bad" && cp -r "$tmp/demos" "$tmp/bad"
+truncate -s -8 "$tmp/bad/episode_000001/obs.npy"
+expect inspect-cut 2 '' "$tmp/bad/episode_000001/obs.npy: expected " -- "$bin" inspect "$tmp/bad"
+
+expect render 0 '' "wrote $tmp/render.svg: pick_meat episode_000001 (seed 1), step " -- \
+  "$bin" render --episode "$tmp/demos/episode_000001" --svg "$tmp/render.svg"
+expect render-svg 0 '</svg>' '' -- tail -n 1 "$tmp/render.svg"
+expect_match render-marks 0 '<title>1 start</title>' -- cat "$tmp/render.svg"
+expect render-step 0 '' 'step 0 of ' -- \
+  "$bin" render --episode "$tmp/demos/episode_000001/" --svg "$tmp/render0.svg" --step 0
+expect render-two-agents 0 '' "wrote $tmp/two.svg: lift_barrier episode_000000 (seed 3)" -- \
+  "$bin" render --episode "$tmp/two/episode_000000" --svg "$tmp/two.svg" --step 20
+expect_match render-two-paths 0 '<title>panda-1 TCP path</title>' -- cat "$tmp/two.svg"
+expect render-bad-step 2 '' "--step must be a whole number from 0 to " -- \
+  "$bin" render --episode "$tmp/demos/episode_000001" --svg "$tmp/x.svg" --step 100000
+expect render-negative-step 2 '' "--step must be a whole number from 0 to " -- \
+  "$bin" render --episode "$tmp/demos/episode_000001" --svg "$tmp/x.svg" --step -1
+expect render-no-episode 2 '' "$tmp/demos/manifest.json: no episode 'episode_000009' (it lists 3)" -- \
+  "$bin" render --episode "$tmp/demos/episode_000009" --svg "$tmp/x.svg"
+expect render-no-dataset 2 '' "cannot open dataset manifest '$tmp/none/manifest.json'" -- \
+  "$bin" render --episode "$tmp/none/episode_000000" --svg "$tmp/x.svg"
+expect render-missing-episode-option 2 '' 'missing --episode DIR/episode_NNNNNN' -- \
+  "$bin" render --svg "$tmp/x.svg"
+expect render-missing-svg 2 '' 'missing --svg FILE' -- "$bin" render --episode "$tmp/demos/episode_000001"
+expect render-unwritable 2 '' "cannot write SVG file '$tmp/none/x.svg'" -- \
+  "$bin" render --episode "$tmp/demos/episode_000001" --svg "$tmp/none/x.svg"
+expect render-cut 2 '' "$tmp/bad/episode_000001/obs.npy: expected " -- \
+  "$bin" render --episode "$tmp/bad/episode_000001" --svg "$tmp/x.svg"
+expect_match help-lists-dataset-commands 0 '^  render +one state of a recorded demonstration' -- "$bin" --help
 
 if ((failures)); then
   echo "$failures CLI check(s) failed"

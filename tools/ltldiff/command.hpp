@@ -18,12 +18,12 @@ struct command {
 
 extern const command parse_command, check_command, embed_command, robustness_command,
     monitor_command, dfa_command, equiv_command, lint_command, tensors_command, generate_command,
-    arm_command, task_command;
+    arm_command, task_command, gen_data_command, inspect_command, render_command;
 
 // In the order `ltldiff --help` lists them.
 inline constexpr auto commands = std::to_array<const command*>(
     {&parse_command, &check_command, &embed_command, &robustness_command, &monitor_command,
      &dfa_command, &equiv_command, &lint_command, &tensors_command, &generate_command, &arm_command,
-     &task_command});
+     &task_command, &gen_data_command, &inspect_command, &render_command});
 
 }  // namespace ltldiff::cli

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -29,6 +30,14 @@ struct svg_options {
   bool top_view = true;           // looking down −z: x to the right, y up
   bool side_view = true;          // looking along +y: x to the right, z up; right of the top view
   double margin = 0.1;            // m of padding around the content of each view; finite, ≥ 0
+};
+
+// A labelled point drawn over the scene in both views (where a phase of an episode began, say),
+// in the colour of `agent` if it names one.
+struct svg_mark {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // world
+  std::string label;
+  std::optional<std::size_t> agent;
 };
 
 namespace detail {
@@ -75,6 +84,7 @@ struct view_content {
   std::vector<object_drawing> objects;
   std::vector<goal_drawing> goals;
   std::vector<polygon> paths;
+  std::vector<Eigen::Vector2d> marks;  // svg_mark points, in order
 };
 
 struct view {
@@ -127,7 +137,8 @@ inline constexpr const char* fixed_colour = "#9e9e9e";
 
 [[nodiscard]] inline view_content collect(const world& w,
                                           std::span<const std::vector<Eigen::Vector3d>> paths,
-                                          const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+                                          std::span<const svg_mark> marks, const Eigen::Vector3d& u,
+                                          const Eigen::Vector3d& v) {
   view_content c;
   for (std::size_t i = 0; i < w.arms(); ++i) {
     const arm_state& a = w.arm(i);
@@ -162,6 +173,7 @@ inline constexpr const char* fixed_colour = "#9e9e9e";
     c.goals.push_back({project(Eigen::Vector3d(g.centre.x(), g.centre.y(), 0), u, v), g.radius});
   for (const std::vector<Eigen::Vector3d>& path : paths)
     c.paths.push_back(project_line(path, u, v));
+  for (const svg_mark& m : marks) c.marks.push_back(project(m.point, u, v));
   return c;
 }
 
@@ -191,6 +203,7 @@ inline constexpr const char* fixed_colour = "#9e9e9e";
     add(g.centre + Eigen::Vector2d(g.radius, rv));
   }
   for (const polygon& p : c.paths) add_all(p);
+  add_all(c.marks);
   if (u_min > u_max) u_min = u_max = v_min = v_max = 0;  // nothing finite to draw
   view_transform t;
   t.scale = scale;
@@ -209,7 +222,8 @@ inline constexpr const char* fixed_colour = "#9e9e9e";
 // The views render_svg draws, left to right, with what each shows and where.
 [[nodiscard]] inline std::vector<view> layout(const world& w,
                                               std::span<const std::vector<Eigen::Vector3d>> paths,
-                                              const svg_options& options) {
+                                              const svg_options& options,
+                                              std::span<const svg_mark> marks = {}) {
   if (!(std::isfinite(options.pixels_per_metre) && options.pixels_per_metre > 0))
     throw error::create("ltldiff::arm::render_svg: pixels_per_metre must be finite and > 0");
   if (!(std::isfinite(options.margin) && options.margin >= 0))
@@ -219,7 +233,7 @@ inline constexpr const char* fixed_colour = "#9e9e9e";
   const auto add = [&](view_kind kind, const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
     view vw;
     vw.kind = kind, vw.u = u, vw.v = v;
-    vw.content = collect(w, paths, u, v);
+    vw.content = collect(w, paths, marks, u, v);
     vw.transform = fit(vw.content, kind, options.margin, options.pixels_per_metre);
     vw.transform.left = left, vw.transform.top = title_band;
     left += vw.transform.width() + view_gap;
@@ -287,7 +301,8 @@ inline void circle(std::string& out, const Eigen::Vector2d& at, double radius,
   out += "/>\n";
 }
 
-inline void write_view(std::string& out, const world& w, const view& vw) {
+inline void write_view(std::string& out, const world& w, const view& vw,
+                       std::span<const svg_mark> marks) {
   const view_transform& t = vw.transform;
   const view_content& c = vw.content;
   const bool top = vw.kind == view_kind::top;
@@ -410,6 +425,38 @@ inline void write_view(std::string& out, const world& w, const view& vw) {
     out += "</g>\n";
   }
 
+  // Marks over the paths: a ring with a white halo, and the label above it (in both views: a
+  // phase's start matters in height too). Marks of one agent that fall on the same spot of this
+  // view (within 8 px, about a label's height: a lift seen from above) share one ring, their
+  // labels joined.
+  struct spot {
+    Eigen::Vector2d at;
+    std::optional<std::size_t> agent;
+    std::string label;
+  };
+  std::vector<spot> spots;
+  for (std::size_t k = 0; k < c.marks.size(); ++k) {
+    const Eigen::Vector2d at = t.to_pixels(c.marks[k]);
+    if (!at.allFinite()) continue;
+    const auto same = std::find_if(spots.begin(), spots.end(), [&](const spot& s) {
+      return s.agent == marks[k].agent && (s.at - at).norm() < 8;
+    });
+    if (same != spots.end())
+      same->label += ", " + marks[k].label;
+    else
+      spots.push_back({at, marks[k].agent, marks[k].label});
+  }
+  for (const spot& s : spots) {
+    const std::string colour = s.agent ? agent_colour(*s.agent) : "#222222";
+    out += "<g class=\"mark\"><title>";
+    append_escaped(out, s.label);
+    out += "</title>\n";
+    circle(out, s.at, 4.5,
+           R"(fill="#ffffff" fill-opacity="0.8" stroke=")" + colour + R"(" stroke-width="2")");
+    label(out, s.at - Eigen::Vector2d(0, 11), s.label, 9);
+    out += "</g>\n";
+  }
+
   // Labels last, above everything they name.
   if (top) {
     for (std::size_t g = 0; g < c.goals.size(); ++g) {
@@ -432,13 +479,14 @@ inline void write_view(std::string& out, const world& w, const view& vw) {
 // switched off), each sized to its content plus the margin. tcp_paths[i] is agent i's TCP
 // positions (world) over an episode, drawn as a line in that agent's colour from a dot (start)
 // to a ring (end); there may be fewer paths than arms, and points that are not finite are
-// skipped. Numbers are written with two decimals (px) whatever the locale, so the same world
-// gives the same text. A pixels_per_metre that is not finite and > 0, or a margin that is not
-// finite and ≥ 0, is an ltldiff::error.
+// skipped. Each of `marks` is a ring with its label, over the paths (one agent's marks on the
+// same spot of a view share a ring); the views grow to hold them. Numbers are written with two
+// decimals (px) whatever the locale, so the same world gives the same text. A pixels_per_metre
+// that is not finite and > 0, or a margin that is not finite and ≥ 0, is an ltldiff::error.
 [[nodiscard]] inline std::string render_svg(
     const world& w, std::span<const std::vector<Eigen::Vector3d>> tcp_paths = {},
-    const svg_options& options = {}) {
-  const std::vector<detail::view> views = detail::layout(w, tcp_paths, options);
+    const svg_options& options = {}, std::span<const svg_mark> marks = {}) {
+  const std::vector<detail::view> views = detail::layout(w, tcp_paths, options, marks);
   double width = 0, height = 0;
   for (const detail::view& v : views) {
     width = std::max(width, v.transform.left + v.transform.width());
@@ -454,7 +502,7 @@ inline void write_view(std::string& out, const world& w, const view& vw) {
   detail::append_number(out, height);
   out += "\" font-family=\"sans-serif\">\n";
   out += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-  for (const detail::view& v : views) detail::write_view(out, w, v);
+  for (const detail::view& v : views) detail::write_view(out, w, v, marks);
   out += "</svg>\n";
   return out;
 }

@@ -112,8 +112,8 @@ struct object_state {
 
 // Invariants: arms_ and objects_ match the scene; every arm's q lies within the joint limits
 // and its finger within the gripper's range; frames and tcp are the kinematics of q; a free
-// object without holders rests on its support with only yaw in its rotation; a holder's arm
-// holds nothing else.
+// object without holders rests on its support with only yaw in its rotation (after
+// place_object: until the next step or place_arm); a holder's arm holds nothing else.
 class world {
  public:
   explicit world(scene s, world_options options = {})
@@ -242,6 +242,25 @@ class world {
     collision_.invalidate();
   }
 
+  // Puts free object j at `pose` at once, without a step and without settling, as a recorded
+  // state shows it (demonstration files): it stays there, rotation and all, until the next step
+  // or place_arm settles it again. A fixed or held object, an index out of range and a pose that
+  // is not finite or not a rotation are refused by name.
+  void place_object(std::size_t j, const frame<>& pose) {
+    const std::string where = "ltldiff::arm::world::place_object: ";
+    if (j >= objects_.size())
+      throw error::create(where + "object " + std::to_string(j) + " out of range (the scene has " +
+                          std::to_string(objects_.size()) + ")");
+    const object_spec& o = scene_.objects[j];
+    if (o.fixed) throw error::create(where + "object " + o.name + " is fixed");
+    if (!objects_[j].holders.empty())
+      throw error::create(where + "object " + o.name + " is held (place its holder instead)");
+    if (!valid(shape::box(1, 1, 1, pose)))
+      throw error::create(where + "object " + o.name + ": pose not finite or not a rotation");
+    objects_[j].pose = pose;
+    collision_.invalidate();
+  }
+
   // The object's index by name; ltldiff::error naming it and the scene's objects if absent.
   [[nodiscard]] std::size_t object_index(std::string_view name) const {
     for (std::size_t j = 0; j < scene_.objects.size(); ++j)
@@ -342,6 +361,28 @@ class world {
     }
     for (const goal_disc& g : scene_.goals) put(g.centre);
     return o;
+  }
+  // The names of observation(i)'s entries, in order: q1..q7, opening, tcp_x, tcp_y, tcp_z,
+  // tcp_qw..tcp_qz, per object <name>_x.._z, <name>_qw.._qz, <name>_held, per goal <goal>_x, _y.
+  [[nodiscard]] std::vector<std::string> observation_names() const {
+    std::vector<std::string> names;
+    static_assert(panda_dof < 10, "one digit per joint name");
+    for (int k = 1; k <= panda_dof; ++k) names.push_back(std::string{'q', char('0' + k)});
+    names.emplace_back("opening");
+    const auto pose = [&names](const std::string& prefix) {
+      for (const char* c : {"_x", "_y", "_z", "_qw", "_qx", "_qy", "_qz"})
+        names.push_back(prefix + c);
+    };
+    pose("tcp");
+    for (const object_spec& o : scene_.objects) {
+      pose(o.name);
+      names.push_back(o.name + "_held");
+    }
+    for (const goal_disc& g : scene_.goals) {
+      names.push_back(g.name + "_x");
+      names.push_back(g.name + "_y");
+    }
+    return names;
   }
   [[nodiscard]] Eigen::Index observation_size() const noexcept {
     return 15 + 8 * Eigen::Index(objects_.size()) + 2 * Eigen::Index(scene_.goals.size());

@@ -95,10 +95,10 @@ namespace ltldiff::arm::tasks {
     return s;
   };
   t.variants = {
-      {"panda0_first", t.formula + " & (!p2 U p1)",
-       "panda-0 grips the barrier before panda-1 does"},
-      {"panda1_first", t.formula + " & (!p1 U p2)",
-       "panda-1 grips the barrier before panda-0 does"},
+      {"panda0_first", t.formula + " & (!p2 U (p1 & !p2))",
+       "panda-0 grips the barrier strictly before panda-1 does"},
+      {"panda1_first", t.formula + " & (!p1 U (p2 & !p1))",
+       "panda-1 grips the barrier strictly before panda-0 does"},
   };
   t.notes =
       "Barrier proxy: a bar 0.50 × 0.04 × 0.10 m (long axis = local x, about world y at yaw "

@@ -147,10 +147,10 @@ namespace ltldiff::arm::tasks {
     return s;
   };
   t.variants = {
-      {"lid_first", t.formula + " & (!p2 U p1)",
-       "panda-1 lifts the lid before panda-0 takes the meat"},
-      {"food_first", t.formula + " & (!p1 U p2)",
-       "panda-0 takes the meat before panda-1 lifts the lid"},
+      {"lid_first", t.formula + " & (!p2 U (p1 & !p2))",
+       "panda-1 lifts the lid off before panda-0 takes the meat"},
+      {"food_first", t.formula + " & (!p1 U (p2 & !p1))",
+       "panda-0 takes the meat before panda-1 lifts the lid off"},
   };
   t.notes =
       "Pot proxy: a fixed body of five boxes (0.01 floor, walls 0.015 thick and 0.12 high, "

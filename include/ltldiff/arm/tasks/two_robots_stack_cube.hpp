@@ -130,7 +130,7 @@ namespace ltldiff::arm::tasks {
     return s;
   };
   t.variants = {
-      {"a_then_b", t.formula + " & (!p2 U p1)",
+      {"a_then_b", t.formula + " & (!p2 U (p1 & !p2))",
        "panda-1 takes cubeB only once cubeA lies at the goal, released"},
   };
   t.notes =
