@@ -337,6 +337,21 @@ expect render-cut 2 '' "$tmp/bad/episode_000001/obs.npy: expected " -- \
   "$bin" render --episode "$tmp/bad/episode_000001" --svg "$tmp/x.svg"
 expect_match help-lists-dataset-commands 0 '^  render +one state of a recorded demonstration' -- "$bin" --help
 
+# gen-data: the generators from the command line, read back by inspect.
+expect gen-data-no-task 2 '' "--task NAME is required" -- "$bin" gen-data --demos 2 --out "$tmp/g"
+expect gen-data-unknown 2 '' "no task 'pick_fish'" -- "$bin" gen-data --task pick_fish --demos 2 --out "$tmp/g"
+expect gen-data-generator 2 '' "--generator is ltlf or baseline, not 'random'" -- \
+  "$bin" gen-data --task pick_meat --demos 2 --generator random --out "$tmp/g"
+expect gen-data-zero 2 '' "--demos must be at least 1" -- "$bin" gen-data --task pick_meat --demos 0 --out "$tmp/g"
+expect_match gen-data-ltlf 0 '^  satisfied: paper 4/4, keeps_hold 4/4$' -- \
+  "$bin" gen-data --task pick_meat --demos 4 --seed 3 --jobs 2 --out "$tmp/g-ltlf" --quiet
+expect_match gen-data-inspect 0 '^variants: paper 2, keeps_hold 2$' -- "$bin" inspect "$tmp/g-ltlf"
+expect_match gen-data-seeds 0 '^episode_000003  1003000003 ' -- "$bin" inspect "$tmp/g-ltlf"
+expect gen-data-exists 2 '' "exists" -- "$bin" gen-data --task pick_meat --demos 4 --seed 3 --out "$tmp/g-ltlf"
+expect_match gen-data-force 0 '^wrote .*: 4 pick_meat demonstrations \(baseline\), 4 attempts over 4 scenes' -- \
+  "$bin" gen-data --task pick_meat --demos 4 --seed 3 --generator baseline --out "$tmp/g-ltlf" --force --quiet
+expect_match gen-data-baseline 0 '^variants: paper 4$' -- "$bin" inspect "$tmp/g-ltlf"
+
 if ((failures)); then
   echo "$failures CLI check(s) failed"
   exit 1
