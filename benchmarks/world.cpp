@@ -10,6 +10,7 @@
 
 #include <fcl/narrowphase/collision.h>
 
+#include "ltldiff/arm/demo.hpp"
 #include "ltldiff/arm/tasks.hpp"
 #include "ratio_reporter.hpp"
 
@@ -100,6 +101,20 @@ void BM_task_episode(benchmark::State& state, const arm::task* t) {
   state.counters["steps_per_s"] = benchmark::Counter(double(steps), benchmark::Counter::kIsRate);
 }
 
+// One demonstration of the task's paper formula from a generator (recording every array), on
+// scenes 0..9 of dataset seed 0; its baseline is the plain scripted run above.
+void BM_demo(benchmark::State& state, const arm::task* t, arm::generator g) {
+  const arm::compiled_formula f(*t, t->formulas().front());
+  long steps = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const arm::demo d = arm::generate_demo(*t, f, g, arm::demo_seed(0, i++ % 10));
+    steps += d.steps;
+    benchmark::DoNotOptimize(d.kept);
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(double(steps), benchmark::Counter::kIsRate);
+}
+
 void print_ratios(const ltldiff::bench::ratio_reporter& r) {
   const auto* tree = r.find("BM_world_collisions");
   const auto* brute = r.find("BM_world_collisions_brute");
@@ -107,6 +122,18 @@ void print_ratios(const ltldiff::bench::ratio_reporter& r) {
     std::printf("\ncollision query, 4 arms: tree %.1f us, every pair %.1f us, brute/tree %.2fx\n",
                 tree->seconds_per_iteration * 1e6, brute->seconds_per_iteration * 1e6,
                 brute->seconds_per_iteration / tree->seconds_per_iteration);
+  std::printf(
+      "\nper demonstration (ms): task  scripted run  baseline demo  LTLf demo  (LTLf/baseline)\n");
+  for (const arm::task& t : arm::all_tasks()) {
+    const auto* run = r.find("BM_task_episode/" + t.name);
+    const auto* base = r.find("BM_demo_baseline/" + t.name);
+    const auto* ltlf = r.find("BM_demo_ltlf/" + t.name);
+    if (run && base && ltlf)
+      std::printf("  %-24s %8.2f %8.2f %8.2f  (%.2fx)\n", t.name.c_str(),
+                  run->seconds_per_iteration * 1e3, base->seconds_per_iteration * 1e3,
+                  ltlf->seconds_per_iteration * 1e3,
+                  ltlf->seconds_per_iteration / base->seconds_per_iteration);
+  }
 }
 
 }  // namespace
@@ -118,5 +145,13 @@ int main(int argc, char** argv) {
   for (const arm::task& t : arm::all_tasks())
     benchmark::RegisterBenchmark(("BM_task_episode/" + t.name).c_str(), BM_task_episode, &t)
         ->Unit(benchmark::kMillisecond);
+  for (const arm::task& t : arm::all_tasks()) {
+    benchmark::RegisterBenchmark(("BM_demo_baseline/" + t.name).c_str(), BM_demo, &t,
+                                 arm::generator::baseline)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_demo_ltlf/" + t.name).c_str(), BM_demo, &t,
+                                 arm::generator::ltlf)
+        ->Unit(benchmark::kMillisecond);
+  }
   return ltldiff::bench::run_with_ratios(argc, argv, print_ratios);
 }

@@ -72,6 +72,9 @@ int run_show(const arm::task& t) {
   out += "formula (read):   " + ltlf::to_string(store, arm::task_formula(store, t)) +
          "   (X read as WX)\n";
   out += "success:          " + t.success_text + "\n";
+  if (!t.variants.empty()) out += "\nvariants (the demonstration generator's other formulas):\n";
+  for (const arm::task_variant& v : t.variants)
+    out += "  " + v.name + ": " + v.description + "\n    " + v.formula + "\n";
   if (!t.notes.empty()) out += "\nnotes: " + t.notes + "\n";
   std::cout << out;
   return 0;
@@ -162,7 +165,8 @@ const command task_command{
     "\n"
     "list  every task: name, agents, step cap, title.\n"
     "show  a task's agents, objects (the scene of seed 0), propositions with their physical\n"
-    "      definitions, the paper's formula and the reading used (X as WX), the success check.\n"
+    "      definitions, the paper's formula and the reading used (X as WX), the success check,\n"
+    "      the formula variants of the demonstration generator.\n"
     "run   the scripted solution (RoboFactory's primitives: move, close, open) on the scene of\n"
     "      seed S (default 0): prints the steps, success, the formula's verdict on the recorded\n"
     "      proposition trace, and the contacts.\n"
