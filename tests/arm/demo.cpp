@@ -4,7 +4,9 @@
 // the modulation rule, the baseline, and datasets that do not depend on the thread count.
 #include "ltldiff/arm/demo.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -183,6 +185,10 @@ TEST_CASE("the modulation rule: same formula same parameters, another structure 
   // More waits (U) and invariants: slower and smoother.
   CHECK(b.speed_scale < a.speed_scale);
   CHECK(b.smoothness > a.smoothness);
+  CHECK(b.approach_scale > a.approach_scale);  // from higher up
+  CHECK(a.approach_scale >= 1);
+  CHECK(b.placement_fraction < a.placement_fraction);  // nearer the centre
+  CHECK(b.placement_fraction >= 0);
   const motion_parameters c = modulate(compiled_formula(lift, all[0]).embedding, true);
   CHECK(c.speed_scale == a.speed_scale);
   CHECK(c.smoothness == a.smoothness);
@@ -227,7 +233,70 @@ TEST_CASE("the baseline runs RoboFactory's schedule and keeps on success alone",
   const demo same = generate_demo(food, paper, generator::baseline, demo_seed(0, 1), plain);
   const episode e = run_script(food, demo_seed(0, 1));
   CHECK(same.steps == e.steps);
-  CHECK(same.arrays.action.size() == e.actions.size() * e.actions.front().size());
+  std::vector<double> scripted;
+  for (const auto& a : e.actions) scripted.insert(scripted.end(), a.begin(), a.end());
+  REQUIRE(same.arrays.action.size() == scripted.size());
+  CHECK(std::memcmp(same.arrays.action.data(), scripted.data(), scripted.size() * sizeof(double)) ==
+        0);
+}
+
+TEST_CASE("failed attempts are counted, named and never kept", "[arm][demo][generator]") {
+  const task& pick = find_task("pick_meat");
+  // A lift segment without primitives: its last milestone never comes.
+  task broken = pick;
+  const auto base = pick.structure;
+  broken.structure = [base] {
+    solution_structure s = base();
+    s.segments[1].steps.clear();
+    return s;
+  };
+  const compiled_formula paper(broken, broken.formulas()[0]);
+  demo_options o;
+  o.max_attempts = 2;
+  const demo stuck = generate_demo(broken, paper, generator::ltlf, demo_seed(0, 0), o);
+  CHECK_FALSE(stuck.kept);
+  CHECK(stuck.attempts == 2);
+  CHECK(stuck.arrays.steps == 0);
+  CHECK(stuck.phases.empty());
+  CHECK_THAT(stuck.failure, Catch::Contains("phase 2 (panda-0 lifts the meat): segment 'panda-0 "
+                                            "lifts the meat' played its primitives but its last "
+                                            "milestone (p3) did not hold within 40 steps"));
+  // A milestone left undeclared: the abstract run accepts "never lifted while held" (G !p2),
+  // the recorded trace does not, and the monitor rejects the attempt.
+  task undeclared = pick;
+  undeclared.structure = [base] {
+    solution_structure s = base();
+    s.segments[1].milestones = {{"p3"}};
+    return s;
+  };
+  const compiled_formula never(undeclared, {"never_lifted", "G !p2", ""});
+  const demo rejected = generate_demo(undeclared, never, generator::ltlf, demo_seed(0, 0));
+  CHECK_FALSE(rejected.kept);
+  CHECK(rejected.attempts == 5);
+  CHECK_THAT(rejected.failure, Catch::Contains("entered the formula's rejecting states"));
+  // Without jitter a retry would repeat the run: one attempt.
+  o.jitter = false;
+  CHECK(generate_demo(broken, paper, generator::ltlf, demo_seed(0, 0), o).attempts == 1);
+  o.max_attempts = 0;
+  CHECK_THROWS_WITH(generate_demo(pick, paper, generator::ltlf, demo_seed(0, 0), o),
+                    Catch::Contains("max_attempts must be at least 1"));
+}
+
+TEST_CASE("the jitter spreads both ways around the modulated parameters",
+          "[arm][demo][modulation]") {
+  bool below = false, above = false, slower = false, faster = false;
+  for (int k = 0; k < 40; ++k) {
+    std::mt19937_64 e = detail::attempt_engine(demo_seed(0, std::size_t(k)), 0);
+    const motion_parameters p = jittered({1.0, 0.5, 1, 0}, draw_jitter(e));
+    below = below || p.smoothness < 0.5, above = above || p.smoothness > 0.5;
+    slower = slower || p.speed_scale < 1, faster = faster || p.speed_scale > 1;
+    CHECK(std::abs(p.smoothness - 0.5) <= 0.1);
+    CHECK(std::abs(p.speed_scale - 1) <= 0.08);
+  }
+  CHECK(below);
+  CHECK(above);
+  CHECK(slower);
+  CHECK(faster);
 }
 
 TEST_CASE("a dataset does not depend on the number of threads", "[arm][demo][dataset]") {
@@ -236,11 +305,12 @@ TEST_CASE("a dataset does not depend on the number of threads", "[arm][demo][dat
       ("ltldiff_demo_test_" +
        std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
   std::filesystem::remove_all(root);
-  const task& t = find_task("two_robots_stack_cube");
+  const task& t = find_task("long_pipeline_delivery");
   const auto write = [&](unsigned jobs, const std::string& name) {
     generation_request q;
-    q.demos = 6;
+    q.demos = 20;
     q.seed = 11;
+    q.options.max_attempts = 1;  // some scenes are given up, so batches and skips both count
     q.jobs = jobs;
     dataset_writer writer(root / name);
     std::mt19937_64 e(demo_seed(q.seed, 0));
@@ -254,19 +324,25 @@ TEST_CASE("a dataset does not depend on the number of threads", "[arm][demo][dat
           writer.add(entry_of(std::move(d), f), arrays);
         },
         [](const generation_progress&) {});
-    CHECK(p.kept == 6);
+    CHECK(p.kept == 20);
     writer.commit(std::move(m));
   };
   write(1, "one");
   write(3, "three");
-  std::size_t files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(root / "one")) {
-    if (!entry.is_regular_file()) continue;
-    const std::filesystem::path rel = std::filesystem::relative(entry.path(), root / "one");
-    INFO(rel.string());
-    CHECK(read_bytes(entry.path()) == read_bytes(root / "three" / rel));
-    ++files;
+  const auto listing = [&](const std::string& name) {
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(root / name))
+      if (entry.is_regular_file())
+        files.push_back(std::filesystem::relative(entry.path(), root / name).string());
+    std::sort(files.begin(), files.end());
+    return files;
+  };
+  const std::vector<std::string> files = listing("one");
+  CHECK(files == listing("three"));
+  CHECK(files.size() == 1 + 20 * 7);  // the manifest and seven arrays per episode
+  for (const std::string& f : files) {
+    INFO(f);
+    CHECK(read_bytes(root / "one" / f) == read_bytes(root / "three" / f));
   }
-  CHECK(files == 1 + 6 * 7);  // the manifest and seven arrays per episode
   std::filesystem::remove_all(root);
 }

@@ -30,6 +30,7 @@
 #include "ltldiff/ltlf/evaluate.hpp"
 #include "ltldiff/ltlf/monitor.hpp"
 #include "ltldiff/ltlf/print.hpp"
+#include "ltldiff/ltlf/program.hpp"
 
 namespace ltldiff::arm {
 
@@ -56,6 +57,7 @@ struct compiled_formula {
   ltlf::formula_store store;
   ltlf::formula phi;  // enforced, in `store`
   ltlf::dfa automaton;
+  std::vector<bool> in_formula;  // per task proposition: does the formula mention it?
 
   compiled_formula(const task& t, const task_variant& v)
       : variant(v.name),
@@ -63,6 +65,9 @@ struct compiled_formula {
         phi(ltlf::weak_next_reading(store, ltlf::parse(store, v.formula))),
         automaton(ltlf::to_dfa(store, phi, t.proposition_names())) {
     enforced = ltlf::to_string(store, phi);
+    const std::vector<std::string> used = ltlf::program(store, phi).atoms();
+    for (const std::string& p : t.proposition_names())
+      in_formula.push_back(std::find(used.begin(), used.end(), p) != used.end());
     embedding = ltlf::embed<double>(store, ltlf::parse(store, v.formula), t.proposition_names());
   }
 };
@@ -106,7 +111,7 @@ class attempt_failed : public error {
 // One LTLf-guided attempt on the scene of `seed`; throws attempt_failed, plan_error or
 // step_limit when it fails.
 inline void ltlf_attempt(const task& t, const compiled_formula& f, std::uint64_t seed,
-                         std::mt19937_64& jitter, const demo_options& o, demo& d) {
+                         std::mt19937_64& engine, const demo_options& o, demo& d) {
   std::mt19937_64 scene_engine(seed);
   world w(t.make_scene(scene_engine));
   demo_recorder rec(t);
@@ -118,19 +123,20 @@ inline void ltlf_attempt(const task& t, const compiled_formula& f, std::uint64_t
   const phase_plan plan = derive_phases(t, s, f.automaton, rec.last_letter());
   const detail::resolved_structure r(t, s);
 
-  // Per segment: nominal parameters modulated by z_φ where its milestones touch the formula's
-  // propositions, then jittered once per attempt.
-  const motion_parameters jitter_draw = o.jitter ? jittered({}, jitter) : motion_parameters{};
+  // Per segment: nominal parameters, modulated by z_φ where its milestones set one of the
+  // formula's propositions, then jittered (one draw per attempt).
+  const jitter j = o.jitter ? draw_jitter(engine) : jitter{};
   script_options base;
   base.max_steps = t.max_steps;
   base.barrier = false;
   std::vector<script_options> options;
   d.parameters.clear();
   for (std::size_t i = 0; i < s.segments.size(); ++i) {
-    motion_parameters p;
-    if (o.modulate) p = modulate(f.embedding, !r.milestones_of(i).empty());
-    p.speed_scale = std::clamp(p.speed_scale * jitter_draw.speed_scale, 0.7, 1.3);
-    p.smoothness = std::clamp(p.smoothness + jitter_draw.smoothness, 0.0, 1.0);
+    bool touches = false;
+    for (const auto& m : r.milestones_of(i))
+      for (const literal& l : m) touches = touches || f.in_formula[l.proposition];
+    const motion_parameters p =
+        jittered(o.modulate ? modulate(f.embedding, touches) : motion_parameters{}, j);
     d.parameters.push_back(p);
     options.push_back(with_parameters(base, p));
   }
@@ -172,6 +178,7 @@ inline void ltlf_attempt(const task& t, const compiled_formula& f, std::uint64_t
         const std::uint64_t letter = rec.last_letter();
         const bool may_start = g.next > 0 || detail::holds(letter, r.needs_of(g.segment));
         if (may_start && g.next < seg.steps.size()) {
+          if (g.next == 0) g.waited = 0;  // the wait for its needs is over
           x.set_options(options[g.segment]);
           seg.steps[g.next++].run(x);
           all_ended = false;
@@ -184,12 +191,16 @@ inline void ltlf_attempt(const task& t, const compiled_formula& f, std::uint64_t
           continue;
         }
         all_ended = false;
-        if (++g.waited > o.guard_wait)
-          throw attempt_failed::create("phase " + std::to_string(k + 1) + " (" + p.name +
-                                       "): segment '" + seg.name + "' " +
-                                       (may_start ? "played its primitives but its last milestone"
-                                                  : "did not see its needs") +
-                                       " hold within " + std::to_string(o.guard_wait) + " steps");
+        if (++g.waited > o.guard_wait) {
+          const auto& wanted = may_start ? seg.milestones.back() : seg.needs;
+          std::string literals;
+          for (const std::string& l : wanted) literals += (literals.empty() ? "" : ", ") + l;
+          throw attempt_failed::create(
+              "phase " + std::to_string(k + 1) + " (" + p.name + "): segment '" + seg.name + "' " +
+              (may_start ? "played its primitives but its last milestone ("
+                         : "waited for its needs (") +
+              literals + ") did not hold within " + std::to_string(o.guard_wait) + " steps");
+        }
       }
       if (all_ended) break;
       x.advance();
@@ -219,12 +230,12 @@ inline void ltlf_attempt(const task& t, const compiled_formula& f, std::uint64_t
 // One baseline attempt: RoboFactory's schedule through the barrier executor (the code path of
 // run_script), with the attempt's jitter; throws plan_error or step_limit.
 inline void baseline_attempt(const task& t, const compiled_formula& f, std::uint64_t seed,
-                             std::mt19937_64& jitter, const demo_options& o, demo& d) {
+                             std::mt19937_64& engine, const demo_options& o, demo& d) {
   std::mt19937_64 scene_engine(seed);
   world w(t.make_scene(scene_engine));
   demo_recorder rec(t);
   rec.record(w);
-  const motion_parameters p = o.jitter ? jittered({}, jitter) : motion_parameters{};
+  const motion_parameters p = jittered({}, o.jitter ? draw_jitter(engine) : jitter{});
   d.parameters.assign(1, p);
   script_options options = with_parameters({}, p);
   options.max_steps = t.max_steps;
@@ -254,7 +265,11 @@ inline void baseline_attempt(const task& t, const compiled_formula& f, std::uint
   demo d;
   d.seed = seed;
   d.variant = f.variant;
-  for (int attempt = 0; attempt < o.max_attempts; ++attempt) {
+  if (o.max_attempts < 1)
+    throw error::create("ltldiff::arm::generate_demo: max_attempts must be at least 1");
+  // Without jitter every attempt would be the same run: one is enough.
+  const int attempts = o.jitter ? o.max_attempts : 1;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
     ++d.attempts;
     std::mt19937_64 jitter = detail::attempt_engine(seed, attempt);
     try {
@@ -272,6 +287,10 @@ inline void baseline_attempt(const task& t, const compiled_formula& f, std::uint
     }
   }
   d.arrays = {};
+  d.phases.clear();
+  d.parameters.clear();
+  d.steps = 0;
+  d.success = d.satisfied = false;
   return d;
 }
 
@@ -359,8 +378,12 @@ generation_progress generate_demos(const task& t, const generation_request& q, K
   const std::vector<task_variant> formulas = generator_formulas(t, q.kind);
   const std::size_t max_scenes = q.max_scenes ? q.max_scenes : 2 * q.demos + 20;
   const unsigned jobs = std::max(1u, q.jobs);
-  // Each thread compiles its own formulas (stores and DFAs are not shared across threads).
+  (void)demo_seed(q.seed, max_scenes - 1);  // the whole seed range, before any work
+  // Each thread has its own formulas (stores and DFAs are not shared across threads), compiled
+  // here, so that a formula that cannot be compiled throws on the calling thread.
   std::vector<std::vector<compiled_formula>> compiled(jobs);
+  for (auto& mine : compiled)
+    for (const task_variant& v : formulas) mine.emplace_back(t, v);
   const auto start = std::chrono::steady_clock::now();
   generation_progress p;
   const std::size_t batch = std::max<std::size_t>(4 * jobs, 8);
@@ -374,8 +397,6 @@ generation_progress generate_demos(const task& t, const generation_request& q, K
     std::vector<std::exception_ptr> errors(count);
     std::atomic<std::size_t> next{0};
     const auto work = [&](unsigned j) {
-      if (compiled[j].empty())
-        for (const task_variant& v : formulas) compiled[j].emplace_back(t, v);
       for (std::size_t k; (k = next++) < count;) {
         const std::size_t i = first + k;
         try {
@@ -390,7 +411,8 @@ generation_progress generate_demos(const task& t, const generation_request& q, K
       work(0);
     } else {
       std::vector<std::thread> threads;
-      for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(work, j);
+      const unsigned used = unsigned(std::min<std::size_t>(jobs, count));
+      for (unsigned j = 0; j < used; ++j) threads.emplace_back(work, j);
       for (std::thread& th : threads) th.join();
     }
     for (std::size_t k = 0; k < count && p.kept < q.demos; ++k) {

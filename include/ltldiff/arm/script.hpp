@@ -79,7 +79,9 @@ struct script_options {
   // jerk (10τ³ − 15τ⁴ + 6τ⁵), blends between. Its peak speed is 1 + 0.875·smoothness times the
   // mean, so a smoother move takes longer to stay within joint_speed.
   double smoothness = 0;
-  bool barrier = true;  // every primitive plays to its end before returning
+  double approach_scale = 1;      // times a script's approach clearances (clearance())
+  double placement_fraction = 0;  // of a placement tolerance, aimed off its centre
+  bool barrier = true;            // every primitive plays to its end before returning
 };
 
 // The fraction of a move's path reached at time fraction tau ∈ [0, 1].
@@ -133,6 +135,10 @@ class executor {
       throw error::create("ltldiff::arm::executor: speeds, spacings and gripper steps must be > 0");
     if (!(o.smoothness >= 0 && o.smoothness <= 1))
       throw error::create("ltldiff::arm::executor: smoothness must lie in [0, 1]");
+    if (!(o.approach_scale >= 0.5 && o.approach_scale <= 2))
+      throw error::create("ltldiff::arm::executor: approach_scale must lie in [0.5, 2]");
+    if (!(o.placement_fraction >= 0 && o.placement_fraction <= 0.5))
+      throw error::create("ltldiff::arm::executor: placement_fraction must lie in [0, 0.5]");
     options_ = o;
   }
 
@@ -172,6 +178,9 @@ class executor {
         length += (paths.back()[k] - paths.back()[k - 1]).cwiseAbs().maxCoeff();
       lengths.push_back(length);
     }
+    std::vector<std::size_t> named;
+    for (const tcp_target& t : targets) named.push_back(t.agent);
+    align(named);
     const double per_step = options_.joint_speed * world_->options().dt;
     const double longest = lengths.empty() ? 0 : *std::max_element(lengths.begin(), lengths.end());
     const double peak = 1 + 0.875 * options_.smoothness;
@@ -197,15 +206,30 @@ class executor {
   void close(std::initializer_list<std::size_t> agents) { close({agents.begin(), agents.size()}); }
   void open(std::initializer_list<std::size_t> agents) { open({agents.begin(), agents.size()}); }
 
-  // The named arms (every arm) hold their targets for n steps.
+  // The named arms (every arm: with the barrier off, this delays every agent's later
+  // primitives too) hold their targets for n steps.
   void hold(std::span<const std::size_t> agents, long n) {
     for (std::size_t i : agents) check_agent(i);
     queue_hold(std::vector<std::size_t>(agents.begin(), agents.end()), n);
     finish();
   }
+  void hold(std::initializer_list<std::size_t> agents, long n) {
+    hold(std::span<const std::size_t>(agents.begin(), agents.size()), n);
+  }
   void hold(long n) {
     queue_hold(all_agents(), n);
     finish();
+  }
+
+  // A script's approach clearance (m) as this primitive's parameters scale it.
+  [[nodiscard]] double clearance(double d) const noexcept { return d * options_.approach_scale; }
+  // Where a placement aims within a tolerance of `radius` around its target: placement_fraction
+  // of the radius along `toward` (a table-plane direction, e.g. to the placing arm's base).
+  [[nodiscard]] Eigen::Vector2d placement_offset(double radius,
+                                                 const Eigen::Vector2d& toward) const {
+    const double n = toward.norm();
+    return n > 0 ? Eigen::Vector2d(toward * (radius * options_.placement_fraction / n))
+                 : Eigen::Vector2d::Zero();
   }
 
   // Agent i's TCP now (world).
@@ -247,6 +271,14 @@ class executor {
       for (long k = 0; k < n; ++k) queue_[i].push_back(c);
     }
   }
+  // The named agents' queues padded with holds to the longest, so that a primitive for several
+  // agents starts for all of them at once (with the barrier off one may still be moving).
+  void align(const std::vector<std::size_t>& agents) {
+    std::size_t longest = 0;
+    for (std::size_t i : agents) longest = std::max(longest, queue_[i].size());
+    for (std::size_t i : agents) queue_hold({i}, long(longest - queue_[i].size()));
+  }
+
   // A primitive's commands are queued; with a barrier they are played now.
   void finish() {
     if (options_.barrier) drain();
@@ -254,6 +286,7 @@ class executor {
 
   void grip(std::span<const std::size_t> agents, double to) {
     for (std::size_t i : agents) check_agent(i);
+    align({agents.begin(), agents.end()});
     for (std::size_t i : agents) {
       const joint_vector q = planned_q(i);
       double g = planned_g(i);

@@ -74,13 +74,19 @@ namespace detail {
 // Plans the callable's primitives without playing them, then plays them together.
 template <class Plan>
 void run_together(executor& x, Plan&& plan) {
+  struct restore {  // the barrier comes back even if a primitive cannot be planned
+    executor& x;
+    bool barrier;
+    ~restore() {
+      script_options o = x.options();
+      o.barrier = barrier;
+      x.set_options(o);
+    }
+  } guard{x, x.options().barrier};
   script_options o = x.options();
-  const bool barrier = o.barrier;
   o.barrier = false;
   x.set_options(o);
   plan();
-  o.barrier = barrier;
-  x.set_options(o);
   x.drain();
 }
 

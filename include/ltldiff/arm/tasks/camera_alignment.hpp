@@ -54,7 +54,7 @@ namespace ltldiff::arm::tasks {
       return std::vector<script_step>{
           {who + " above " + what,
            [=](executor& x) {
-             x.move({{agent, raised(grasp_of(x.state(), agent), 0.1)}});
+             x.move({{agent, raised(grasp_of(x.state(), agent), x.clearance(0.1))}});
            }},
           {who + " descends to " + what,
            [=](executor& x) {

@@ -61,7 +61,7 @@ namespace ltldiff::arm::tasks {
       return std::vector<script_step>{
           {who + " move above its grasp (+0.05)",
            [=](executor& x) {
-             x.move({{agent, raised(grasp(x.state(), agent), 0.05)}});
+             x.move({{agent, raised(grasp(x.state(), agent), x.clearance(0.05))}});
            }},
           {who + " descend to its grasp",
            [=](executor& x) {

@@ -88,7 +88,7 @@ namespace ltldiff::arm::tasks {
       const std::string who = world::agent_name(agent);
       std::vector<script_step> steps;
       steps.push_back({who + " move above the grasp (+0.12)", [=](executor& x) {
-                         x.move({{agent, raised(grasp(x.state(), agent), 0.12)}});
+                         x.move({{agent, raised(grasp(x.state(), agent), x.clearance(0.12))}});
                        }});
       steps.push_back({who + " descend to the grasp", [=](executor& x) {
                          x.move({{agent, grasp(x.state(), agent)}});

@@ -76,7 +76,7 @@ namespace ltldiff::arm::tasks {
          {
              {"panda-0 move above the grasp (+0.12)",
               [=](executor& x) {
-                x.move({{0, raised(grasp(x.state(), 0), 0.12)}});
+                x.move({{0, raised(grasp(x.state(), 0), x.clearance(0.12))}});
               }},
              {"panda-0 descend to the grasp",
               [=](executor& x) {
@@ -109,7 +109,7 @@ namespace ltldiff::arm::tasks {
          {
              {"panda-1 move above the grasp (+0.12)",
               [=](executor& x) {
-                x.move({{1, raised(grasp(x.state(), 1), 0.12)}});
+                x.move({{1, raised(grasp(x.state(), 1), x.clearance(0.12))}});
               }},
              {"panda-1 descend to the grasp",
               [=](executor& x) {
@@ -122,7 +122,9 @@ namespace ltldiff::arm::tasks {
               }},
              {"panda-1 move to the goal centre",
               [=](executor& x) {
-                x.move({{1, carry_to(x.state(), 1, shoe, x.state().goal("goal").centre)}});
+                const Eigen::Vector2d g = x.state().goal("goal").centre;
+                x.move({{1, carry_to(x.state(), 1, shoe,
+                                     g + x.placement_offset(0.1, base_xy(x.state(), 1) - g))}});
               }},
              {"panda-1 open", [](executor& x) { x.open({1}); }},
          }}};

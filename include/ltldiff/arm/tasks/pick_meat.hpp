@@ -45,7 +45,8 @@ namespace ltldiff::arm::tasks {
              // open fingers through the meat's end, so it comes down from 5 cm above.
              {"move above the grasp",
               [=](executor& x) {
-                x.move({{0, raised(grasp_from_above(x.state(), 0, meat, centre, true), 0.05)}});
+                x.move({{0, raised(grasp_from_above(x.state(), 0, meat, centre, true),
+                                   x.clearance(0.05))}});
               }},
              {"descend to the grasp",
               [=](executor& x) {

@@ -93,7 +93,7 @@ namespace ltldiff::arm::tasks {
          {
              {"panda-0 above the meat (+0.15)",
               [=](executor& x) {
-                x.move({{0, raised(meat_grasp(x.state()), 0.15)}});
+                x.move({{0, raised(meat_grasp(x.state()), x.clearance(0.15))}});
               }},
              {"panda-0 descend to the meat",
               [=](executor& x) {
@@ -112,7 +112,7 @@ namespace ltldiff::arm::tasks {
          {
              {"panda-1 above the lid knob (+0.20)",
               [=](executor& x) {
-                x.move({{1, raised(knob_grasp(x.state()), 0.20)}});
+                x.move({{1, raised(knob_grasp(x.state()), x.clearance(0.20))}});
               }},
              {"panda-1 descend to the knob",
               [=](executor& x) {

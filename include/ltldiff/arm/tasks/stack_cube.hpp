@@ -50,7 +50,7 @@ namespace ltldiff::arm::tasks {
              // 9 mm below it in the table; the script comes down from 5 cm above instead.
              {"move above cubeA",
               [](executor& x) {
-                x.move({{0, raised(cube_grasp(x.state(), 0, a), 0.05)}});
+                x.move({{0, raised(cube_grasp(x.state(), 0, a), x.clearance(0.05))}});
               }},
              {"descend to cubeA",
               [](executor& x) {

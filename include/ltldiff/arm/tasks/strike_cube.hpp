@@ -116,7 +116,7 @@ inline constexpr double hammer_yaw = pi / 2;
          {
              {"move to the pre-grasp",
               [=](executor& x) {
-                x.move({{0, raised(grasp(x.state()), 0.05)}});
+                x.move({{0, raised(grasp(x.state()), x.clearance(0.05))}});
               }},
              {"descend to the handle",
               [=](executor& x) {
@@ -168,7 +168,7 @@ inline constexpr double hammer_yaw = pi / 2;
                     w.object(cube_index).pose.apply(Eigen::Vector3d(0, 0, 0.02 + 0.002));
                 x.move({{0, placing(w, 0, hammer, at, d::functional_point)}});
               }},
-             {"hold (RoboFactory's idle close)", [](executor& x) { x.hold(20); }},
+             {"hold (RoboFactory's idle close)", [](executor& x) { x.hold({0}, 20); }},
          }},
     };
     s.schedule = {{0}, {1}, {2}};

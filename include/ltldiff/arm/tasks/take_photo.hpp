@@ -112,7 +112,7 @@ inline constexpr double press_height = 0.01;
       return std::vector<script_step>{
           {who + " above " + what,
            [=](executor& x) {
-             x.move({{agent, raised(grasp_of(x.state(), agent), 0.1)}});
+             x.move({{agent, raised(grasp_of(x.state(), agent), x.clearance(0.1))}});
            }},
           {who + " descends to " + what,
            [=](executor& x) {

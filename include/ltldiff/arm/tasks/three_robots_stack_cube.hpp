@@ -95,7 +95,7 @@ namespace ltldiff::arm::tasks {
       return std::vector<script_step>{
           {who + " above " + name,
            [=](executor& x) {
-             x.move({{agent, raised(cube_grasp(x.state(), agent, cube), 0.05)}});
+             x.move({{agent, raised(cube_grasp(x.state(), agent, cube), x.clearance(0.05))}});
            }},
           {who + " descends to " + name,
            [=](executor& x) {

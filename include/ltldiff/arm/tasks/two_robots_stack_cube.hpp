@@ -71,7 +71,7 @@ namespace ltldiff::arm::tasks {
       return std::vector<script_step>{
           {who + " move above " + name,
            [=](executor& x) {
-             x.move({{agent, raised(cube_grasp(x.state(), agent, cube), 0.05)}});
+             x.move({{agent, raised(cube_grasp(x.state(), agent, cube), x.clearance(0.05))}});
            }},
           {who + " descend to " + name,
            [=](executor& x) {
@@ -94,10 +94,12 @@ namespace ltldiff::arm::tasks {
         {
             // RoboFactory's stack(gA, goal) aims at goal.x + 0.05 at z 0.001 (the disc's local z
             // is world +x); the mirror puts cubeA at the goal's centre, released 5 mm above the
-            // table.
+            // table (off it by the primitive's placement offset, within the goal's radius).
             {"panda-0 move cubeA to the goal",
              [](executor& x) {
-               const Eigen::Vector2d g = x.state().goal("goal").centre;
+               const Eigen::Vector2d centre = x.state().goal("goal").centre;
+               const Eigen::Vector2d g =
+                   centre + x.placement_offset(goal_radius, base_xy(x.state(), 0) - centre);
                x.move({{0, placing(x.state(), 0, a, Eigen::Vector3d(g.x(), g.y(), 0.02 + 0.005))}});
              }},
             {"panda-0 open", [](executor& x) { x.open({0}); }},
