@@ -1,5 +1,5 @@
 # libFuzzer targets (clang): the formula parser, both trace readers, the specification reader
-# and the safetensors reader. Each also checks a
+# the safetensors reader and the .npy reader. Each also checks a
 # property on every input it accepts (print/parse round trip, evaluator agreement).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "LTLDIFF_BUILD_FUZZERS needs clang (use the 'fuzz' preset)")
@@ -7,7 +7,7 @@ endif()
 
 set(LTLDIFF_FUZZ_RUNS 200000 CACHE STRING "Executions per fuzz target in the bounded ctest runs")
 
-foreach(target parse trace_csv trace_string spec safetensors)
+foreach(target parse trace_csv trace_string spec safetensors npy)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE ltldiff::ltldiff ltldiff_strict)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined
