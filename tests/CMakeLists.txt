@@ -20,7 +20,7 @@ ltldiff_add_tests(ltlf_tests ltlf
   ltlf/instantiations.cpp ltlf/op.cpp ltlf/formula.cpp ltlf/parse.cpp ltlf/print.cpp
   ltlf/trace.cpp ltlf/read_trace.cpp ltlf/program.cpp ltlf/naive.cpp ltlf/evaluate.cpp
   ltlf/paper_formulas.cpp ltlf/rewrite.cpp ltlf/embedding.cpp ltlf/robustness.cpp
-  ltlf/dfa.cpp ltlf/monitor.cpp ltlf/transform.cpp)
+  ltlf/dfa.cpp ltlf/dfa_construction.cpp ltlf/monitor.cpp ltlf/transform.cpp)
 
 ltldiff_add_tests(spec_tests spec spec/spec.cpp ltlf/lint.cpp spec/extract.cpp spec/generate.cpp spec/replay_model.cpp)
 if(TARGET ltldiff::http)

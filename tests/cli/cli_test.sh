@@ -156,6 +156,12 @@ expect robustness-bad-smooth 2 '' "--smooth must be a number ≥ 0, not 'warm'" 
 
 expect dfa 0 $'2 states (1 accepting), 3 edges over 1 propositions\n0 (initial): !a -> 0; a -> 1\n1 (accepting): true -> 1' '' -- "$bin" dfa 'F a'
 expect_match dfa-dot 0 'doublecircle' -- "$bin" dfa 'a U b' --dot
+resp4='G(a1 -> F b1) & G(a2 -> F b2) & G(a3 -> F b3) & G(a4 -> F b4)'
+expect dfa-budget 2 '' "ltldiff dfa: ltlf: DFA construction exceeded max_states = 16 (17 states in a product of conjuncts) for 'G(a1 -> F b1) & G(a2 -> F b2) & G(a3 -> F b3) & G(a4 -> F...'" -- \
+  "$bin" dfa "$resp4" --max-states 16
+expect_match dfa-budget-raised 0 '^17 states \(1 accepting\)' -- "$bin" dfa "$resp4" --max-states 17
+expect dfa-budget-bad 2 '' "--max-states must be" -- "$bin" dfa 'F a' --max-states 0
+expect_match dfa-max-nodes 0 '^2 states' -- "$bin" dfa 'F a' --max-nodes 100
 expect equiv-same 0 equivalent '' -- "$bin" equiv 'a W b' 'a U b | G a'
 expect equiv-different 1 $'different\n{}  (satisfies the second formula only)' '' -- "$bin" equiv 'X a' 'WX a'
 expect monitor 0 $'0 presumably-violated\n1 presumably-violated\n2 satisfied\n3 satisfied' '' -- "$bin" monitor 'F a' --trace ';;a;'

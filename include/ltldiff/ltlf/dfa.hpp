@@ -16,8 +16,13 @@
 
 #include "ltldiff/error.hpp"
 #include "ltldiff/ltlf/detail/bdd.hpp"
+#include "ltldiff/ltlf/detail/budget.hpp"
+#include "ltldiff/ltlf/detail/compose.hpp"
+#include "ltldiff/ltlf/detail/dfa_transitions.hpp"
 #include "ltldiff/ltlf/detail/progression.hpp"
+#include "ltldiff/ltlf/detail/symbolic_dfa.hpp"
 #include "ltldiff/ltlf/formula.hpp"
+#include "ltldiff/ltlf/print.hpp"
 #include "ltldiff/ltlf/program.hpp"
 #include "ltldiff/ltlf/trace.hpp"
 
@@ -86,33 +91,34 @@ struct alphabet_access {
 
 // A complete DFA over the letters of its alphabet. Invariants: state 0 is initial and not
 // accepting (an empty trace has no verdict); the guards leaving a state partition the alphabet;
-// the automaton is minimal and every state reachable. It accepts exactly the non-empty finite
-// traces that satisfy its formula. Built by to_dfa().
+// the automaton is minimal and every state reachable; states are numbered breadth-first from
+// state 0, each state's successors in the order of their first letters (letters read as words
+// over atoms()[0], atoms()[1], ..., false before true), so the numbering depends on the
+// language alone. It accepts exactly the non-empty finite traces that satisfy its formula.
+// Built by to_dfa(). A state's guarded edges are written out the first time they are asked
+// for (copies share them): next() and accepting() need none, and a 2^n-state automaton can
+// have far more edges than the construction's diagrams.
 class dfa {
  public:
   using guard = ltlf::alphabet::guard;
-  struct edge {
-    guard on;
-    std::size_t target;
-  };
+  // A guard and the state it leads to: { guard on; std::size_t target; }.
+  using edge = detail::guarded_edge;
 
   [[nodiscard]] std::size_t size() const noexcept { return accepting_.size(); }
   [[nodiscard]] bool accepting(std::size_t s) const noexcept { return accepting_[s]; }
-  [[nodiscard]] const std::vector<edge>& edges(std::size_t s) const noexcept { return edges_[s]; }
-  [[nodiscard]] const std::vector<std::string>& atoms() const noexcept { return sigma_.atoms(); }
-  [[nodiscard]] std::size_t edge_count() const noexcept {
-    std::size_t n = 0;
-    for (const auto& e : edges_) n += e.size();
-    return n;
+  // One edge per successor of s, by target.
+  [[nodiscard]] const std::vector<edge>& edges(std::size_t s) const {
+    return transitions_->edges(s, detail::alphabet_access::bdd(sigma_));
   }
+  [[nodiscard]] const std::vector<std::string>& atoms() const noexcept { return sigma_.atoms(); }
+  // Edges summed over the states (counted without writing them out).
+  [[nodiscard]] std::size_t edge_count() const { return transitions_->edge_count(); }
   // The alphabet the automaton reads and its guards live in.
   [[nodiscard]] const ltlf::alphabet& alphabet() const noexcept { return sigma_; }
   [[nodiscard]] std::string guard_string(guard g) const { return sigma_.to_string(g); }
 
   [[nodiscard]] std::size_t next(std::size_t s, std::uint64_t letter) const noexcept {
-    for (const edge& e : edges_[s])
-      if (sigma_.holds(e.on, letter)) return e.target;
-    return s;  // unreachable: the guards partition the alphabet
+    return transitions_->next(s, letter, detail::alphabet_access::bdd(sigma_));
   }
 
   // The letter of step t of a trace (columns matched by name; a missing atom is an error).
@@ -145,7 +151,7 @@ class dfa {
     while (!queue.empty() && !found) {
       const std::size_t s = queue.front();
       queue.pop_front();
-      for (const edge& e : edges_[s]) {
+      for (const edge& e : edges(s)) {
         if (accepting_[e.target] == want) {
           found = e.target, found_parent = s, found_letter = sigma_.example(e.on);
           break;
@@ -174,7 +180,7 @@ class dfa {
       s += "  s" + std::to_string(i) + " [shape=" + (accepting_[i] ? "doublecircle" : "circle") +
            ", label=\"" + std::to_string(i) + "\"];\n";
     for (std::size_t i = 0; i < size(); ++i)
-      for (const edge& e : edges_[i]) {
+      for (const edge& e : edges(i)) {
         std::string label = guard_string(e.on);
         std::string escaped;
         for (char c : label) escaped += c == '"' ? std::string("\\\"") : std::string(1, c);
@@ -194,9 +200,9 @@ class dfa {
     for (std::size_t i = 0; i < size(); ++i) {
       s += std::to_string(i) + (i == 0 ? " (initial)" : "") +
            (accepting_[i] ? " (accepting)" : "") + ":";
-      for (std::size_t k = 0; k < edges_[i].size(); ++k)
-        s += (k ? "; " : " ") + guard_string(edges_[i][k].on) + " -> " +
-             std::to_string(edges_[i][k].target);
+      const std::vector<edge>& es = edges(i);
+      for (std::size_t k = 0; k < es.size(); ++k)
+        s += (k ? "; " : " ") + guard_string(es[k].on) + " -> " + std::to_string(es[k].target);
       s += '\n';
     }
     return s;
@@ -213,11 +219,18 @@ class dfa {
  private:
   friend struct detail::dfa_access;
   dfa(ltlf::alphabet sigma, std::vector<bool> accepting, std::vector<std::vector<edge>> edges)
-      : sigma_(std::move(sigma)), accepting_(std::move(accepting)), edges_(std::move(edges)) {}
+      : sigma_(std::move(sigma)),
+        accepting_(std::move(accepting)),
+        transitions_(std::make_shared<detail::dfa_transitions>(std::move(edges))) {}
+  dfa(ltlf::alphabet sigma, detail::symbolic_dfa a)
+      : sigma_(std::move(sigma)), accepting_(a.accepting.begin(), a.accepting.end()) {
+    transitions_ = std::make_shared<detail::dfa_transitions>(std::move(a));
+  }
 
   ltlf::alphabet sigma_;
   std::vector<bool> accepting_;
-  std::vector<std::vector<edge>> edges_;
+  // Shared by copies: edges written out for one serve all.
+  std::shared_ptr<detail::dfa_transitions> transitions_;
 };
 
 namespace detail {
@@ -226,6 +239,9 @@ struct dfa_access {
   [[nodiscard]] static dfa make(alphabet sigma, std::vector<bool> accepting,
                                 std::vector<std::vector<dfa::edge>> edges) {
     return dfa(std::move(sigma), std::move(accepting), std::move(edges));
+  }
+  [[nodiscard]] static dfa make(alphabet sigma, symbolic_dfa a) {
+    return dfa(std::move(sigma), std::move(a));
   }
 };
 
@@ -352,14 +368,22 @@ inline dfa minimise(alphabet sigma, const std::vector<bool>& accepting,
 
 namespace detail {
 
-// to_dfa's construction; `used` are f's atoms. Depth already checked.
-template <class Atom>
-[[nodiscard]] dfa build_dfa(basic_formula_store<Atom>& store, formula f, const alphabet& sigma,
-                            const std::vector<std::string>& used) {
+inline void check_alphabet(const alphabet& sigma, const std::vector<std::string>& used) {
   const std::vector<std::string>& atoms = sigma.atoms();
   for (const std::string& u : used)
     if (std::find(atoms.begin(), atoms.end(), u) == atoms.end())
       throw missing_proposition(u, atoms, "the alphabet's");
+}
+
+// The first construction: progression of the whole formula, then Hopcroft over the guard
+// minterms. Exponential in pending obligations and, through the minterms, in propositions; kept
+// as the reference the tests and benchmarks compare with. `used` are f's atoms; depth checked.
+template <class Atom>
+[[nodiscard]] dfa build_dfa_progression(basic_formula_store<Atom>& store, formula f,
+                                        const alphabet& sigma,
+                                        const std::vector<std::string>& used) {
+  check_alphabet(sigma, used);
+  const std::vector<std::string>& atoms = sigma.atoms();
   bdd_manager* const bdd = &alphabet_access::bdd(sigma);
   progression<Atom> prog(store, alphabet_vars(store, atoms));
   // States: (what the rest must satisfy, may the trace end here).
@@ -383,15 +407,27 @@ template <class Atom>
   return minimise(sigma, accepting, edges);
 }
 
+// to_dfa's construction (detail/compose.hpp); `used` are f's atoms, depth already checked.
+template <class Atom>
+[[nodiscard]] dfa build_dfa(basic_formula_store<Atom>& store, formula f, const alphabet& sigma,
+                            const std::vector<std::string>& used, dfa_options options) {
+  check_alphabet(sigma, used);
+  options.max_states = std::min<std::size_t>(options.max_states, max_symbolic_states);
+  const budget limits(options, [&store, f] { return to_string(store, f); });
+  return dfa_access::make(sigma, build_dfa_compositional(store, f, sigma.atoms(), limits));
+}
+
 }  // namespace detail
 
 // The minimal DFA of f over `sigma`, which must contain every atom of f. Build the automata you
 // want to compare over one alphabet. Throws ltldiff::error for a formula deeper than 1000,
-// proposition_error for an atom of f missing from sigma.
+// proposition_error for an atom of f missing from sigma, budget_error when the construction
+// would exceed a limit of `options`.
 template <class Atom>
-[[nodiscard]] dfa to_dfa(basic_formula_store<Atom>& store, formula f, const alphabet& sigma) {
+[[nodiscard]] dfa to_dfa(basic_formula_store<Atom>& store, formula f, const alphabet& sigma,
+                         dfa_options options = {}) {
   detail::check_automaton_depth(f);
-  return detail::build_dfa(store, f, sigma, program(store, f).atoms());
+  return detail::build_dfa(store, f, sigma, program(store, f).atoms(), options);
 }
 
 // The minimal DFA of f over a fresh alphabet of `atoms` (empty: f's atoms, sorted), which must
@@ -399,14 +435,14 @@ template <class Atom>
 // too many atoms.
 template <class Atom>
 [[nodiscard]] dfa to_dfa(basic_formula_store<Atom>& store, formula f,
-                         std::vector<std::string> atoms = {}) {
+                         std::vector<std::string> atoms = {}, dfa_options options = {}) {
   detail::check_automaton_depth(f);
   const std::vector<std::string> used = program(store, f).atoms();
   if (atoms.empty()) {
     atoms = used;
     std::sort(atoms.begin(), atoms.end());
   }
-  return detail::build_dfa(store, f, alphabet(std::move(atoms)), used);
+  return detail::build_dfa(store, f, alphabet(std::move(atoms)), used, options);
 }
 
 struct equivalence {

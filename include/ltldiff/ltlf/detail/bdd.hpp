@@ -3,17 +3,20 @@
 
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <vector>
+
+#include "ltldiff/error.hpp"
+#include "ltldiff/ltlf/detail/hash_table.hpp"
 
 namespace ltldiff::ltlf::detail {
 
-// Node 0 is false, node 1 is true; variable v is tested before v + 1. Canonical: equal
-// functions are equal ids.
+// Node 0 is false, node 1 is true; variable v (< 64) is tested before v + 1. Canonical: equal
+// functions are equal ids. At most 2^28 nodes, so that a node packs into one 64-bit table key.
 class bdd_manager {
  public:
   using id = std::uint32_t;
   static constexpr id zero = 0, one = 1;
+  static constexpr std::size_t max_nodes = std::size_t{1} << 28;
 
   bdd_manager() {
     nodes_.push_back({terminal, 0, 0});
@@ -25,6 +28,14 @@ class bdd_manager {
   [[nodiscard]] id negate(id a) { return apply(op_xor, a, one); }
   [[nodiscard]] id conj(id a, id b) { return apply(op_and, a, b); }
   [[nodiscard]] id disj(id a, id b) { return apply(op_or, a, b); }
+  // The function "if variable v then hi else lo"; v must come before every variable lo and hi
+  // test (as when a diagram is rebuilt bottom-up).
+  [[nodiscard]] id node(std::uint32_t v, id lo, id hi) { return make(v, lo, hi); }
+
+  // The variable tested first by a non-constant a, and its two cofactors.
+  [[nodiscard]] std::uint32_t top(id a) const noexcept { return nodes_[a].var; }
+  [[nodiscard]] id low(id a) const noexcept { return nodes_[a].lo; }
+  [[nodiscard]] id high(id a) const noexcept { return nodes_[a].hi; }
 
   // Value under an assignment (bit v of `letter` is variable v).
   [[nodiscard]] bool eval(id a, std::uint64_t letter) const noexcept {
@@ -59,24 +70,20 @@ class bdd_manager {
  private:
   static constexpr std::uint32_t terminal = UINT32_MAX;
   enum op_code : std::uint32_t { op_and, op_or, op_xor };
-  struct node {
+  struct entry {
     std::uint32_t var;
     id lo, hi;
-    friend bool operator==(const node&, const node&) = default;
-  };
-  struct node_hash {
-    std::size_t operator()(const node& n) const noexcept {
-      std::uint64_t h = (std::uint64_t{n.lo} << 32 | n.hi) * 0x9E3779B97F4A7C15ull;
-      return static_cast<std::size_t>(h ^ (h >> 31) ^
-                                      (std::uint64_t{n.var} * 0xC2B2AE3D27D4EB4Full));
-    }
   };
 
   id make(std::uint32_t v, id lo, id hi) {
     if (lo == hi) return lo;
-    auto [it, fresh] = unique_.try_emplace(node{v, lo, hi}, static_cast<id>(nodes_.size()));
-    if (fresh) nodes_.push_back({v, lo, hi});
-    return it->second;
+    const std::uint64_t key = std::uint64_t{v} << 56 | std::uint64_t{lo} << 28 | hi;
+    if (const id* hit = unique_.find(key)) return *hit;
+    if (nodes_.size() >= max_nodes)
+      throw error::create("ltlf: the guard store is full (2^28 decision-diagram nodes)");
+    unique_.insert(key, static_cast<id>(nodes_.size()));
+    nodes_.push_back({v, lo, hi});
+    return static_cast<id>(nodes_.size() - 1);
   }
 
   id apply(op_code o, id a, id b) {
@@ -96,7 +103,7 @@ class bdd_manager {
     }
     if (a > b && o != op_xor) std::swap(a, b);
     const std::uint64_t key = (std::uint64_t{o} << 62) ^ (std::uint64_t{a} << 31) ^ b;
-    if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+    if (const id* hit = cache_.find(key)) return *hit;
     const std::uint32_t va = a > one ? nodes_[a].var : terminal;
     const std::uint32_t vb = b > one ? nodes_[b].var : terminal;
     const std::uint32_t v = va < vb ? va : vb;
@@ -105,7 +112,7 @@ class bdd_manager {
     const id lo = apply(o, alo, blo);
     const id hi = apply(o, ahi, bhi);
     const id r = make(v, lo, hi);
-    cache_.emplace(key, r);
+    cache_.insert(key, r);
     return r;
   }
 
@@ -126,9 +133,9 @@ class bdd_manager {
     path.resize(keep);
   }
 
-  std::vector<node> nodes_;
-  std::unordered_map<node, id, node_hash> unique_;
-  std::unordered_map<std::uint64_t, id> cache_;  // (op, a, b) → result; ids < 2^31
+  std::vector<entry> nodes_;
+  u64_map unique_;  // (var, lo, hi) → node
+  u64_map cache_;   // (op, a, b) → result
 };
 
 }  // namespace ltldiff::ltlf::detail

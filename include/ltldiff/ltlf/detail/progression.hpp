@@ -117,32 +117,42 @@ class progression {
   // grow without end.
   formula canonical(formula f) {
     if (auto it = canonical_memo_.find(f.id()); it != canonical_memo_.end()) return it->second;
-    std::vector<std::vector<formula>> cubes = dnf(f);
-    const auto by_id = [](formula a, formula b) { return a.id() < b.id(); };
-    for (auto& c : cubes) {
-      std::sort(c.begin(), c.end(), by_id);
-      c.erase(std::unique(c.begin(), c.end()), c.end());
-    }
-    std::sort(cubes.begin(), cubes.end(), [&](const auto& x, const auto& y) {
-      return x.size() != y.size()
-                 ? x.size() < y.size()
-                 : std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), by_id);
-    });
-    std::vector<std::vector<formula>> kept;
-    for (const auto& c : cubes) {
-      const bool contradictory = std::any_of(c.begin(), c.end(), [&](formula x) {
-        return x.is(op::not_) && std::binary_search(c.begin(), c.end(), x[0], by_id);
-      });
-      if (contradictory) continue;
-      const bool absorbed = std::any_of(kept.begin(), kept.end(), [&](const auto& k) {
-        return std::includes(c.begin(), c.end(), k.begin(), k.end(), by_id);
-      });
-      if (!absorbed) kept.push_back(c);
-    }
-    std::vector<formula> terms;
-    for (const auto& c : kept) terms.push_back(conj(c));
-    const formula r = disj(terms);
+    const formula r = from_cubes(canonical_cubes(f));
     canonical_memo_.emplace(f.id(), r);
+    return r;
+  }
+
+  // The form of the DFA construction's states: canonical(), then every leaf of a cube implied
+  // by another leaf of it dropped, and every cube that implies another cube (implies() below).
+  // Equivalent, and merges obligations that canonical() keeps apart: in the chain
+  // p1 U (p2 U (... U pn)) every suffix implies the longer ones, so the n chains' 2^n
+  // disjunctions reduce to n formulas. (canonical() itself stays as the monitor and the
+  // reference construction use it.)
+  formula reduced(formula f) {
+    if (auto it = reduced_memo_.find(f.id()); it != reduced_memo_.end()) return it->second;
+    std::vector<std::vector<formula>> cubes = canonical_cubes(f);
+    for (auto& c : cubes) drop_implied(c, [&](formula x, formula y) { return implies(y, x); });
+    drop_implied(cubes, [&](const std::vector<formula>& x, const std::vector<formula>& y) {
+      return std::all_of(y.begin(), y.end(), [&](formula b) {
+        return std::any_of(x.begin(), x.end(), [&](formula a) { return implies(a, b); });
+      });
+    });
+    const formula r = from_cubes(cubes);
+    reduced_memo_.emplace(f.id(), r);
+    return r;
+  }
+
+  // Does f imply g on every finite trace, at every position, by syntactic rules? (f, g in
+  // NNF; false means "not shown".) Rules after Somenzi and Bloem's for LTL, keeping those that
+  // hold on finite traces: G a implies a, a R b implies b, a U b and a W b imply a | b, the
+  // temporal operators are monotone, b implies F b, a U b, a W b, and a & b implies a R b.
+  bool implies(formula f, formula g) {
+    if (f == g || g == tt_ || f == ff_) return true;
+    if (f == tt_ || g == ff_) return false;
+    const std::uint64_t key = std::uint64_t{f.id()} << 32 | g.id();
+    if (auto it = implies_memo_.find(key); it != implies_memo_.end()) return it->second;
+    const bool r = implies_by_rules(f, g);
+    implies_memo_.emplace(key, r);
     return r;
   }
 
@@ -280,6 +290,110 @@ class progression {
   [[nodiscard]] formula ff() const noexcept { return ff_; }
 
  private:
+  // Cubes of f's DNF, each sorted by id without repeats; contradictory cubes dropped and cubes
+  // absorbed by their subsets; shorter cubes first.
+  std::vector<std::vector<formula>> canonical_cubes(formula f) {
+    std::vector<std::vector<formula>> cubes = dnf(f);
+    const auto by_id = [](formula a, formula b) { return a.id() < b.id(); };
+    for (auto& c : cubes) {
+      std::sort(c.begin(), c.end(), by_id);
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+    }
+    std::sort(cubes.begin(), cubes.end(), [&](const auto& x, const auto& y) {
+      return x.size() != y.size()
+                 ? x.size() < y.size()
+                 : std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), by_id);
+    });
+    std::vector<std::vector<formula>> kept;
+    for (const auto& c : cubes) {
+      const bool contradictory = std::any_of(c.begin(), c.end(), [&](formula x) {
+        return x.is(op::not_) && std::binary_search(c.begin(), c.end(), x[0], by_id);
+      });
+      if (contradictory) continue;
+      const bool absorbed = std::any_of(kept.begin(), kept.end(), [&](const auto& k) {
+        return std::includes(c.begin(), c.end(), k.begin(), k.end(), by_id);
+      });
+      if (!absorbed) kept.push_back(c);
+    }
+    return kept;
+  }
+
+  formula from_cubes(const std::vector<std::vector<formula>>& cubes) {
+    std::vector<formula> terms;
+    for (const auto& c : cubes) terms.push_back(conj(c));
+    return disj(terms);
+  }
+
+  // Removes each x of xs for which another remaining y has weaker(x, y) ("x adds nothing next
+  // to y"); of two equivalent items the later stays.
+  template <class T, class Weaker>
+  static void drop_implied(std::vector<T>& xs, Weaker weaker) {
+    std::vector<char> gone(xs.size(), 0);
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      for (std::size_t j = 0; j < xs.size() && !gone[i]; ++j)
+        if (j != i && !gone[j] && weaker(xs[i], xs[j])) gone[i] = 1;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      if (!gone[i]) {
+        if (k != i) xs[k] = std::move(xs[i]);  // not onto itself: that would empty a vector
+        ++k;
+      }
+    xs.resize(k);
+  }
+
+  bool implies_by_rules(formula f, formula g) {
+    if (f.is(op::or_)) return implies(f[0], g) && implies(f[1], g);
+    if (g.is(op::and_)) return implies(f, g[0]) && implies(f, g[1]);
+    if (f.is(op::and_) && (implies(f[0], g) || implies(f[1], g))) return true;
+    if (g.is(op::or_) && (implies(f, g[0]) || implies(f, g[1]))) return true;
+    switch (g.kind()) {
+      case op::eventually:
+        if (implies(f, g[0])) return true;
+        if (f.is(op::eventually) && implies(f[0], g[0])) return true;
+        if (f.is(op::until) && implies(f[1], g[0])) return true;
+        if (f.is(op::next) && implies(f[0], g)) return true;  // a step later still counts
+        break;
+      case op::until:
+        if (implies(f, g[1])) return true;
+        if (f.is(op::until) && implies(f[0], g[0]) && implies(f[1], g[1])) return true;
+        break;
+      case op::weak_until:
+        if (implies(f, g[1])) return true;
+        if ((f.is(op::until) || f.is(op::weak_until)) && implies(f[0], g[0]) && implies(f[1], g[1]))
+          return true;
+        if (f.is(op::always) && implies(f[0], g[0])) return true;
+        break;
+      case op::always:
+        if (f.is(op::always) && implies(f[0], g[0])) return true;
+        break;
+      case op::release:
+        if (implies(f, g[0]) && implies(f, g[1])) return true;
+        if (f.is(op::always) && implies(f[0], g[1])) return true;
+        if (f.is(op::release) && implies(f[0], g[0]) && implies(f[1], g[1])) return true;
+        break;
+      case op::next:
+        if (f.is(op::next) && implies(f[0], g[0])) return true;
+        break;
+      case op::weak_next:  // X a implies WX a, not the converse (the last step)
+        if ((f.is(op::next) || f.is(op::weak_next)) && implies(f[0], g[0])) return true;
+        break;
+      default:
+        break;
+    }
+    // What f says about the present position.
+    switch (f.kind()) {
+      case op::always:
+        return implies(f[0], g);
+      case op::release:
+        return implies(f[1], g);
+      case op::until:
+      case op::weak_until:
+        return implies(f[0], g) && implies(f[1], g);
+      default:
+        return false;
+    }
+  }
+
   [[nodiscard]] std::uint32_t var_of(formula atom) const {
     const int v = vars_.at(atom.atom_index());
     if (v < 0)
@@ -350,7 +464,8 @@ class progression {
   formula tt_, ff_;
   std::unordered_map<std::uint64_t, formula> nnf_memo_;
   std::unordered_map<std::uint32_t, std::vector<branch>> branch_memo_;
-  std::unordered_map<std::uint32_t, formula> canonical_memo_;
+  std::unordered_map<std::uint32_t, formula> canonical_memo_, reduced_memo_;
+  std::unordered_map<std::uint64_t, bool> implies_memo_;
 };
 
 }  // namespace ltldiff::ltlf::detail
