@@ -54,9 +54,20 @@ reference_models& models() {
   static reference_models m;
   return m;
 }
+// The same networks with bfloat16 weights for the products (docs/nn.md, "Half-width weights").
+reference_models& half_models() {
+  static reference_models m = [] {
+    reference_models h = models();
+    for (auto& p : h.pi) p.set_half_weights(true);
+    h.g.set_half_weights(true);
+    return h;
+  }();
+  return m;
+}
 
-void sample(benchmark::State& state, const reverse_plan& plan, Eigen::Index batch) {
-  reference_models& m = models();
+void sample(benchmark::State& state, const reverse_plan& plan, Eigen::Index batch,
+            bool half = false) {
+  reference_models& m = half ? half_models() : models();
   const ltlmag_sampler<traj, agents> sampler(m.policies(), &m.g, plan);
   std::mt19937_64 rng(1);
   for (auto _ : state) {
@@ -108,6 +119,12 @@ void BM_ref_ddpm_b64(benchmark::State& s) {
 void BM_ref_ddim10_b1(benchmark::State& s) {
   sample(s, ddim_plan(models().schedule, 10), 1);
 }
+void BM_ref_ddpm_b1_bf16(benchmark::State& s) {
+  sample(s, ddpm_plan(models().schedule), 1, true);
+}
+void BM_ref_ddim10_b1_bf16(benchmark::State& s) {
+  sample(s, ddim_plan(models().schedule, 10), 1, true);
+}
 void BM_ref_floor_b1(benchmark::State& s) {
   floor_products(s, 100, false, 1);
 }
@@ -138,6 +155,8 @@ BENCHMARK(BM_ref_ddpm_b64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ref_floor_ddim10_b1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ref_floor_factored_ddim10_b1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ref_ddim10_b1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ref_ddpm_b1_bf16)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ref_ddim10_b1_bf16)->Unit(benchmark::kMillisecond);
 
 namespace {
 
@@ -159,9 +178,14 @@ void print_ratios(const ltldiff::bench::ratio_reporter& r) {
                 rows[i][0], t, t / f, ff > 0 ? t / ff : 0.0);
   }
   if (const double t = ms("BM_ref_ddpm_b64"); t > 0)
-    std::printf("  batch 64: %.0f joint samples/s (target >= 300)\n", 64e3 / t);
+    std::printf("  batch 64: %.0f joint samples/s (target >= 450)\n", 64e3 / t);
   if (const double t = ms("BM_ref_ddim10_b1"); t > 0)
     std::printf("  DDIM-10 at batch 1: %.3f ms (target <= 2)\n", t);
+  std::printf("bfloat16 weights (kernel: %s)\n", ltldiff::nn::detail::bf16_kernel());
+  if (const double t = ms("BM_ref_ddpm_b1_bf16"), f = ms("BM_ref_ddpm_b1"); t > 0 && f > 0)
+    std::printf("  DDPM-100, batch 1     %8.3f ms   %.2fx float (target <= 11 ms)\n", t, t / f);
+  if (const double t = ms("BM_ref_ddim10_b1_bf16"), f = ms("BM_ref_ddim10_b1"); t > 0 && f > 0)
+    std::printf("  DDIM-10, batch 1      %8.3f ms   %.2fx float\n", t, t / f);
 }
 
 }  // namespace

@@ -29,11 +29,20 @@ endif()
 
 ltldiff_add_tests(nn_tests nn
   nn/instantiations.cpp nn/activation.cpp nn/mlp.cpp nn/optimizer.cpp nn/time_embedding.cpp
-  nn/random.cpp nn/safetensors.cpp nn/mlp_io.cpp)
+  nn/random.cpp nn/safetensors.cpp nn/mlp_io.cpp nn/training.cpp nn/bf16.cpp)
+# The bfloat16 kernels are chosen by the compiler's target flags: test the one this machine's
+# -march=native selects (AVX512-BF16, AVX-512 or AVX2) beside the portable one above.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  ltldiff_add_tests(nn_native_tests nn nn/bf16.cpp)
+  # GCC 12's own AVX-512 intrinsics (_mm512_undefined_*) trip -W(maybe-)uninitialized.
+  target_compile_options(nn_native_tests PRIVATE -march=native
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-uninitialized>)
+endif()
 ltldiff_add_tests(trajectory_tests trajectory trajectory/instantiations.cpp trajectory/predicates.cpp)
 ltldiff_add_tests(diffusion_tests diffusion diffusion/instantiations.cpp diffusion/schedule.cpp
   diffusion/reverse_plan.cpp diffusion/network.cpp diffusion/satisfaction.cpp
-  diffusion/regressor.cpp diffusion/denoiser.cpp diffusion/ltlmag.cpp diffusion/io.cpp)
+  diffusion/regressor.cpp diffusion/denoiser.cpp diffusion/ltlmag.cpp diffusion/io.cpp
+  diffusion/training.cpp)
 ltldiff_add_tests(arm_tests arm arm/instantiations.cpp arm/frame.cpp arm/chain.cpp
   arm/kinematics.cpp arm/panda.cpp arm/ik.cpp arm/shape.cpp arm/collision.cpp arm/world.cpp
   arm/svg.cpp arm/margin.cpp arm/script.cpp)

@@ -43,14 +43,19 @@ denoiser<float> trained_on_mixture(std::ostream* log) {
   return net;
 }
 
+// Trained once per process; GENERATE re-runs a test's body for each sampler.
+std::ostringstream mixture_log;
+const denoiser<float>& mixture_net() {
+  static const denoiser<float> net = trained_on_mixture(&mixture_log);
+  return net;
+}
+
 }  // namespace
 
 TEST_CASE("a denoiser learns a 2-D Gaussian mixture: mode weights and means",
           "[diffusion][denoiser][statistical]") {
-  // Trained once; GENERATE re-runs the body for each sampler.
-  static std::ostringstream log;
-  static const denoiser<float> net = trained_on_mixture(&log);
-  CHECK(log.str().find("step 3000/3000  loss ") != std::string::npos);
+  const denoiser<float>& net = mixture_net();
+  CHECK(mixture_log.str().find("step 3000/3000  loss ") != std::string::npos);
   const noise_schedule s = noise_schedule::squared_cosine(100);
   const auto plan = GENERATE(0, 1);
   ltlmag_sampler<point, 1> sampler({&net}, nullptr, plan == 0 ? ddpm_plan(s) : ddim_plan(s, 25));
@@ -71,6 +76,36 @@ TEST_CASE("a denoiser learns a 2-D Gaussian mixture: mode weights and means",
   CHECK((sum[0] / float(count[0]) - mode0).norm() < 0.15f);
   CHECK((sum[1] / float(count[1]) - mode1).norm() < 0.15f);
   CHECK(stray < 40);  // under 2% of samples far from both modes
+}
+
+TEST_CASE("half-width weights sample the mixture as the float weights do",
+          "[diffusion][denoiser][statistical][bf16]") {
+  denoiser<float> half = mixture_net();
+  half.set_half_weights(true);
+  REQUIRE(half.half_weights());
+  const noise_schedule s = noise_schedule::squared_cosine(100);
+  const ltlmag_sampler<point, 1> exact({&mixture_net()}, nullptr, ddpm_plan(s));
+  const ltlmag_sampler<point, 1> approx({&half}, nullptr, ddpm_plan(s));
+  // One sample per call (batch 1, where the bfloat16 copy is used), the same seed for both.
+  const int n = 500;
+  int second[2] = {0, 0}, apart = 0;
+  double distance = 0;
+  for (int j = 0; j < n; ++j) {
+    std::mt19937_64 a(5000 + j), b(5000 + j);
+    const Eigen::Vector2f p = exact.sample(a, 1, Eigen::MatrixXf(0, 1), Eigen::MatrixXf(0, 1));
+    const Eigen::Vector2f q = approx.sample(b, 1, Eigen::MatrixXf(0, 1), Eigen::MatrixXf(0, 1));
+    second[0] += (p - mode1).norm() < (p - mode0).norm();
+    second[1] += (q - mode1).norm() < (q - mode0).norm();
+    distance += (p - q).norm();
+    apart += (p - q).norm() > 0.5f;
+  }
+  INFO("sampling seeds 5000 ... 5499: second mode "
+       << second[0] << " (float) vs " << second[1] << " (bfloat16) of " << n << "; mean distance "
+       << distance / n << ", " << apart << " pairs more than 0.5 apart");
+  CHECK(double(second[1]) / n == Approx(0.7).margin(0.06));
+  CHECK(std::abs(second[0] - second[1]) <= 10);  // the same seed picks the same mode
+  CHECK(distance / n < 0.05);
+  CHECK(apart <= 10);
 }
 
 TEST_CASE("denoiser training is deterministic for a seed", "[diffusion][denoiser]") {

@@ -11,3 +11,5 @@ template class ltldiff::diffusion::satisfaction<float>;
 template class ltldiff::diffusion::ltlmag_sampler<traj, 2>;
 template class ltldiff::diffusion::ltlmag_sampler<traj, ltldiff::trajectory::dynamic>;
 template class ltldiff::diffusion::ltlmag_sampler<Eigen::Matrix<double, 8, 3, Eigen::RowMajor>, 3>;
+template class ltldiff::diffusion::denoiser_trainer<float>;
+template class ltldiff::diffusion::regressor_trainer<float>;

@@ -106,6 +106,38 @@ TEST_CASE("regressor guidance raises the satisfaction rate of a two-agent orderi
   }
 }
 
+TEST_CASE("half-width weights keep the two-agent satisfaction rates",
+          "[diffusion][ltlmag][statistical][bf16]") {
+  toy_models& m = models();
+  std::vector<denoiser<float>> half_pi = m.pi;
+  for (auto& p : half_pi) p.set_half_weights(true);
+  regressor<float> half_g = m.g;
+  half_g.set_half_weights(true);
+  const Eigen::MatrixXf none(0, 2);
+  const ltlmag_sampler<toy::trajectory, 2> exact({&m.pi[0], &m.pi[1]}, &m.g, ddpm_plan(m.schedule),
+                                                 {.guidance = {.xi = 0.3}});
+  const ltlmag_sampler<toy::trajectory, 2> approx({&half_pi[0], &half_pi[1]}, &half_g,
+                                                  ddpm_plan(m.schedule), {.guidance = {.xi = 0.3}});
+  const ltlmag_sampler<toy::trajectory, 2> approx_base({&half_pi[0], &half_pi[1]}, nullptr,
+                                                       ddpm_plan(m.schedule));
+  // One sample per call (batch 1, where the bfloat16 copies are used), the same seeds.
+  const int n = 400;
+  int yes[3] = {0, 0, 0}, agree = 0;
+  for (int j = 0; j < n; ++j) {
+    std::mt19937_64 a(9000 + j), b(9000 + j), c(9000 + j);
+    const bool e = m.rate(exact.sample(a, 1, m.z, none)) > 0.5;
+    const bool h = m.rate(approx.sample(b, 1, m.z, none)) > 0.5;
+    yes[0] += e, yes[1] += h, yes[2] += m.rate(approx_base.sample(c, 1, m.z, none)) > 0.5;
+    agree += e == h;
+  }
+  INFO("sampling seeds 9000 ... 9399, xi 0.3: satisfied "
+       << yes[0] << " (float) vs " << yes[1] << " (bfloat16), unguided bfloat16 " << yes[2]
+       << ", same verdict " << agree << " of " << n);
+  CHECK(std::abs(yes[0] - yes[1]) <= 16);  // within 0.04
+  CHECK(agree >= n - 24);
+  CHECK(yes[1] > yes[2] + 0.1 * n);  // guidance still works
+}
+
 namespace {
 
 using small = Eigen::Matrix<double, 3, 2>;

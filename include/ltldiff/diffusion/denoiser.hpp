@@ -91,47 +91,112 @@ struct denoiser_dataset {
 };
 
 // Minimises E‖ε − π_θ(sqrt(ᾱ_t) τ₀ + sqrt(1 − ᾱ_t) ε, c, t)‖² (mean over entries) with t
-// uniform. Same engine state, same weights, bit for bit.
+// uniform, one AdamW step per step() call: draw a batch, noise it, forward, loss, backward,
+// clip, AdamW, EMA — what train() runs o.steps times, for callers that want the steps one by
+// one. Every buffer is sized on the first step and reused (only Eigen's matrix products still
+// take their packing buffers from malloc, as in any Eigen product). Same engine state, same
+// weights, bit for bit.
+//
+// Invariant: the denoiser, schedule and dataset given at construction outlive the trainer (held
+// by pointer) and keep their shapes.
+template <class Scalar = float>
+class denoiser_trainer {
+ public:
+  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  denoiser_trainer(denoiser<Scalar>& d, const noise_schedule& s,
+                   const denoiser_dataset<Scalar>& data, const train_options& o)
+      : d_(&d),
+        schedule_(&s),
+        data_(checked(d, data)),
+        batch_(static_cast<Eigen::Index>(o.batch)),
+        pick_(0, data.trajectories.cols() - 1),
+        step_(0, s.steps() - 1),
+        optimiser_(d.network().mlp(), o),
+        time_(detail::time_table<Scalar>(s.steps(), d.config().time_size)),
+        t_(o.batch) {}
+  // The schedule and dataset are held by pointer: a temporary would dangle.
+  denoiser_trainer(denoiser<Scalar>&, const noise_schedule&&, const denoiser_dataset<Scalar>&,
+                   const train_options&) = delete;
+  denoiser_trainer(denoiser<Scalar>&, const noise_schedule&, const denoiser_dataset<Scalar>&&,
+                   const train_options&) = delete;
+
+  // One optimiser step; returns the batch's loss (before the step).
+  template <class Engine>
+  double step(Engine& engine) {
+    const nn::mlp<Scalar>& net = d_->network().mlp();
+    const denoiser_config& cfg = d_->config();
+    const auto n = static_cast<Eigen::Index>(cfg.trajectory_size);
+    const auto nc = static_cast<Eigen::Index>(cfg.embedding_size + cfg.observation_size);
+    const auto nt = static_cast<Eigen::Index>(cfg.time_size);
+    const matrix& conditions = data_->conditions;
+    // The input [x_t ‖ c ‖ e(t)] (conditioned_network's layout) is assembled in the tape.
+    matrix& in = net.record_input(tape_, batch_);
+    x0_.resize(n, batch_);
+    for (Eigen::Index j = 0; j < batch_; ++j) {
+      const Eigen::Index i = pick_(engine);
+      x0_.col(j) = data_->trajectories.col(i);
+      if (nc > 0) in.col(j).segment(n, nc) = conditions.col(conditions.cols() == 1 ? 0 : i);
+      const std::size_t t = step_(engine);
+      t_[static_cast<std::size_t>(j)] = t;
+      in.col(j).tail(nt) = time_.col(static_cast<Eigen::Index>(t));
+    }
+    eps_.resize(n, batch_);
+    noise_.fill(engine, eps_);
+    q_sample<Scalar>(*schedule_, x0_, eps_, t_, xt_);
+    in.topRows(n) = xt_;
+    const matrix& pred = net.forward_recorded(tape_);
+    dy_ = pred - eps_;
+    const Scalar loss = dy_.squaredNorm() / Scalar(dy_.size());
+    dy_ *= Scalar(2) / Scalar(dy_.size());
+    net.backward(tape_, dy_, optimiser_.zeroed_gradient());
+    optimiser_.update();
+    return double(loss);
+  }
+
+  // Ends training: the averaged weights (if train_options::ema_decay > 0) become the network's.
+  void finish() { optimiser_.finish(); }
+
+ private:
+  [[nodiscard]] static const denoiser_dataset<Scalar>* checked(
+      const denoiser<Scalar>& d, const denoiser_dataset<Scalar>& data) {
+    const Eigen::Index M = data.trajectories.cols();
+    const auto n = static_cast<Eigen::Index>(d.config().trajectory_size);
+    const auto nc =
+        static_cast<Eigen::Index>(d.config().embedding_size + d.config().observation_size);
+    if (M == 0) throw error::create("denoiser training: the dataset is empty");
+    if (data.trajectories.rows() != n)
+      throw dimension_error::create("denoiser training", "trajectory rows", n,
+                                    data.trajectories.rows());
+    if (data.conditions.rows() != nc ||
+        (data.conditions.cols() != M && data.conditions.cols() != 1 && nc > 0))
+      throw dimension_error::create("denoiser training",
+                                    "conditions (one column, or one per trajectory)",
+                                    {nc, data.conditions.cols() == 1 ? 1 : M},
+                                    {data.conditions.rows(), data.conditions.cols()});
+    return &data;
+  }
+
+  denoiser<Scalar>* d_;
+  const noise_schedule* schedule_;
+  const denoiser_dataset<Scalar>* data_;
+  Eigen::Index batch_;
+  std::uniform_int_distribution<Eigen::Index> pick_;
+  std::uniform_int_distribution<std::size_t> step_;
+  detail::optimiser_state<Scalar> optimiser_;
+  matrix time_;  // e(t) for every step of the schedule
+  std::vector<std::size_t> t_;
+  matrix x0_, eps_, xt_, dy_;
+  nn::normal_generator<Scalar> noise_;
+  nn::mlp_tape<Scalar> tape_;
+};
+
+// o.steps steps of denoiser_trainer; with EMA on, the averaged weights are the result.
 template <class Scalar, class Engine>
 train_report train(denoiser<Scalar>& d, const noise_schedule& s,
                    const denoiser_dataset<Scalar>& data, const train_options& o, Engine& engine) {
-  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
-  const Eigen::Index M = data.trajectories.cols();
-  const auto n = static_cast<Eigen::Index>(d.config().trajectory_size);
-  const auto nc =
-      static_cast<Eigen::Index>(d.config().embedding_size + d.config().observation_size);
-  if (M == 0) throw error::create("denoiser training: the dataset is empty");
-  if (data.trajectories.rows() != n)
-    throw dimension_error::create("denoiser training", "trajectory rows", n,
-                                  data.trajectories.rows());
-  if (data.conditions.rows() != nc ||
-      (data.conditions.cols() != M && data.conditions.cols() != 1 && nc > 0))
-    throw dimension_error::create("denoiser training",
-                                  "conditions (one column, or one per trajectory)",
-                                  {nc, data.conditions.cols() == 1 ? 1 : M},
-                                  {data.conditions.rows(), data.conditions.cols()});
-  const auto B = static_cast<Eigen::Index>(o.batch);
-  std::uniform_int_distribution<Eigen::Index> pick(0, M - 1);
-  std::uniform_int_distribution<std::size_t> step(0, s.steps() - 1);
-  nn::normal_generator<Scalar> noise;
-  matrix x0(n, B), eps(n, B), xt, c(nc, B);
-  std::vector<std::size_t> t(o.batch);
-  nn::mlp_tape<Scalar> tape;
-  const nn::mlp<Scalar>& net = d.network().mlp();
-  return detail::run_training(d.network().mlp(), o, [&](auto& grad) {
-    for (Eigen::Index j = 0; j < B; ++j) {
-      const Eigen::Index i = pick(engine);
-      x0.col(j) = data.trajectories.col(i);
-      if (nc > 0) c.col(j) = data.conditions.col(data.conditions.cols() == 1 ? 0 : i);
-      t[static_cast<std::size_t>(j)] = step(engine);
-    }
-    noise.fill(engine, eps);
-    q_sample<Scalar>(s, x0, eps, t, xt);
-    const matrix& pred = net.forward(tape, d.network().input(xt, c, t));
-    const matrix diff = pred - eps;
-    net.backward(tape, (Scalar(2) / Scalar(diff.size())) * diff, grad);
-    return diff.squaredNorm() / Scalar(diff.size());
-  });
+  denoiser_trainer<Scalar> trainer(d, s, data, o);
+  return detail::run_training(trainer, o, engine);
 }
 
 }  // namespace ltldiff::diffusion

@@ -58,6 +58,10 @@ class conditioned_network {
 
   [[nodiscard]] const network_config& config() const noexcept { return config_; }
   [[nodiscard]] nn::mlp<Scalar>& mlp() noexcept { return net_; }
+  // bfloat16 weights for small batches (nn::mlp::set_half_weights): every layer, and of the first
+  // the sample's columns W_x, the only ones a prepared step multiplies. Float networks only.
+  void set_half_weights(bool on) { net_.set_half_weights(on, config_.input_size); }
+  [[nodiscard]] bool half_weights() const noexcept { return net_.half_weights(); }
   [[nodiscard]] const nn::mlp<Scalar>& mlp() const noexcept { return net_; }
 
   // [x ‖ c ‖ e(t_j)] column by column; c has one column per sample or one for all.
@@ -119,7 +123,7 @@ class conditioned_network {
                                     ws.condition.cols(), B);
     const auto k_index = static_cast<Eigen::Index>(k);
     matrix& a = net_.first_preactivation(ws.net, B);
-    a.noalias() = net_.weight(0).leftCols(x.rows()) * x;
+    net_.first_columns_product(x, a);
     if (ws.condition.cols() == 1) {
       a.colwise() += ws.condition.col(0) + ws.time.col(k_index);
     } else {

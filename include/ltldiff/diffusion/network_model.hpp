@@ -22,6 +22,10 @@ class network_model {
   [[nodiscard]] const Config& config() const noexcept { return config_; }
   [[nodiscard]] conditioned_network<Scalar>& network() noexcept { return net_; }
   [[nodiscard]] const conditioned_network<Scalar>& network() const noexcept { return net_; }
+  // bfloat16 weights for sampling at small batches (docs/nn.md, "Half-width weights"); off by
+  // default, float networks only, dropped by any later change to the weights.
+  void set_half_weights(bool on) { net_.set_half_weights(on); }
+  [[nodiscard]] bool half_weights() const noexcept { return net_.half_weights(); }
 
  private:
   Config config_;

@@ -131,6 +131,8 @@ class regressor_data {
   regressor_data(matrix, matrix, satisfaction<Scalar>&, const noise_schedule&&) = delete;
 
   [[nodiscard]] const matrix& embedding() const noexcept { return z_; }
+  [[nodiscard]] const noise_schedule& schedule() const noexcept { return *schedule_; }
+  [[nodiscard]] Eigen::Index joint_size() const noexcept { return joints_.rows(); }
 
   struct batch {
     matrix noisy, target;
@@ -171,21 +173,82 @@ class regressor_data {
   nn::normal_generator<Scalar> noise_;
 };
 
+// Minimises the regressor loss on batches from `data`, one AdamW step per step() call: draw
+// (noise, targets, labels), forward, loss, backward, clip, AdamW, EMA — what train() runs
+// o.steps times. Every buffer is sized on the first step and reused (only Eigen's matrix products
+// still take their packing buffers from malloc).
+//
+// Invariant: the regressor and the data outlive the trainer (held by pointer).
+template <class Scalar = float>
+class regressor_trainer {
+ public:
+  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  regressor_trainer(regressor<Scalar>& r, regressor_data<Scalar>& data, const train_options& o,
+                    regressor_loss_weights w = {})
+      : r_(&r),
+        data_(&data),
+        batch_(static_cast<Eigen::Index>(o.batch)),
+        weights_(w),
+        optimiser_(r.network().mlp(), o),
+        time_(detail::time_table<Scalar>(data.schedule().steps(), r.config().time_size)) {
+    const auto nx = static_cast<Eigen::Index>(r.config().joint_size);
+    const auto nz = static_cast<Eigen::Index>(r.config().embedding_size);
+    const matrix& z = data.embedding();
+    if (data.joint_size() != nx)
+      throw dimension_error::create("regressor training", "trajectory rows", nx, data.joint_size());
+    if (z.rows() != nz || (nz > 0 && z.cols() != 1 && z.cols() != batch_))
+      throw dimension_error::create("regressor training",
+                                    "embedding (one column, or one per sample)",
+                                    {nz, z.cols() == 1 ? 1 : batch_}, {z.rows(), z.cols()});
+  }
+
+  // One optimiser step; returns the batch's loss (before the step).
+  template <class Engine>
+  double step(Engine& engine) {
+    data_->draw(engine, batch_, batch_data_);
+    const nn::mlp<Scalar>& net = r_->network().mlp();
+    const auto nx = static_cast<Eigen::Index>(r_->config().joint_size);
+    const auto nz = static_cast<Eigen::Index>(r_->config().embedding_size);
+    const auto nt = static_cast<Eigen::Index>(r_->config().time_size);
+    const matrix& z = data_->embedding();
+    // The input [τ_all ‖ z ‖ e(t)] (conditioned_network's layout) is assembled in the tape.
+    matrix& in = net.record_input(tape_, batch_);
+    in.topRows(nx) = batch_data_.noisy;
+    for (Eigen::Index j = 0; j < batch_; ++j) {
+      if (nz > 0) in.col(j).segment(nx, nz) = z.col(z.cols() == 1 ? 0 : j);
+      const std::size_t t = batch_data_.t[static_cast<std::size_t>(j)];
+      in.col(j).tail(nt) = time_.col(static_cast<Eigen::Index>(t));
+    }
+    const matrix& out = net.forward_recorded(tape_);
+    const Scalar loss =
+        regressor_loss<Scalar>(out, batch_data_.target, batch_data_.satisfied, d_, weights_);
+    net.backward(tape_, d_, optimiser_.zeroed_gradient());
+    optimiser_.update();
+    return double(loss);
+  }
+
+  // Ends training: the averaged weights (if train_options::ema_decay > 0) become the network's.
+  void finish() { optimiser_.finish(); }
+
+ private:
+  regressor<Scalar>* r_;
+  regressor_data<Scalar>* data_;
+  Eigen::Index batch_;
+  regressor_loss_weights weights_;
+  detail::optimiser_state<Scalar> optimiser_;
+  matrix time_;  // e(t) for every step of the schedule
+  typename regressor_data<Scalar>::batch batch_data_;
+  matrix d_;  // ∂L/∂output
+  nn::mlp_tape<Scalar> tape_;
+};
+
+// o.steps steps of regressor_trainer; with EMA on, the averaged weights are the result.
 template <class Scalar, class Engine>
 train_report train(regressor<Scalar>& r, regressor_data<Scalar>& data, const train_options& o,
                    Engine& engine, regressor_loss_weights w = {}) {
-  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
-  typename regressor_data<Scalar>::batch b;
-  nn::mlp_tape<Scalar> tape;
-  matrix d;
-  const nn::mlp<Scalar>& net = r.network().mlp();
-  return detail::run_training(r.network().mlp(), o, [&](auto& grad) {
-    data.draw(engine, static_cast<Eigen::Index>(o.batch), b);
-    const matrix& out = net.forward(tape, r.network().input(b.noisy, data.embedding(), b.t));
-    const Scalar loss = regressor_loss<Scalar>(out, b.target, b.satisfied, d, w);
-    net.backward(tape, d, grad);
-    return loss;
-  });
+  regressor_trainer<Scalar> trainer(r, data, o, w);
+  return detail::run_training(trainer, o, engine);
 }
 
 }  // namespace ltldiff::diffusion

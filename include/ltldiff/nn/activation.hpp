@@ -1,6 +1,6 @@
 // ltldiff/nn/activation.hpp — element-wise activations and their derivatives, vectorised over
-// whole Eigen arrays with no per-element branches; Mish, the sampler's activation, runs one
-// exp per element on plain matrices.
+// whole Eigen arrays with no per-element branches; Mish (the networks' activation) and SiLU run
+// one exp per element, forward and backward, on contiguous data (plain matrices, columns).
 #pragma once
 
 #include <algorithm>
@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -44,6 +43,27 @@ enum class activation : std::uint8_t { identity, relu, silu, mish, tanh };
                       "' (expected identity, relu, silu, mish or tanh)");
 }
 
+namespace detail {
+
+// Entries per chunk of the contiguous paths: e^x and the terms derived from it stay in small
+// buffers in L1 (an expression template would re-evaluate exp at each use of a shared term).
+inline constexpr Eigen::Index activation_chunk = 64;
+
+// The expression's entries are one contiguous run of scalars: a plain matrix or array, or a
+// vector-shaped block or map of one with unit inner stride (a column of a column-major matrix).
+template <class Derived>
+[[nodiscard]] bool contiguous(const Eigen::DenseBase<Derived>& a) noexcept {
+  if constexpr ((int(Derived::Flags) & Eigen::DirectAccessBit) != 0 &&
+                Derived::InnerStrideAtCompileTime == 1) {
+    const Derived& d = a.derived();
+    return d.innerSize() <= 1 || d.outerSize() <= 1 || d.outerStride() == d.innerSize();
+  } else {
+    return false;
+  }
+}
+
+}  // namespace detail
+
 // h = act(a), in place.
 template <class Derived>
 void apply_activation(activation f, Eigen::DenseBase<Derived>& a) {
@@ -62,26 +82,28 @@ void apply_activation(activation f, Eigen::DenseBase<Derived>& a) {
     case activation::mish: {
       // tanh(softplus(x)) = n / (n + 2) with n = e^x (e^x + 2): one exp, no log or tanh.
       // For x > clamp the ratio is 1 to working precision and mish(x) = x.
-      if constexpr (std::is_base_of_v<Eigen::PlainObjectBase<Derived>, Derived>) {
-        // Contiguous storage: chunks with e^x held in a register-sized buffer, so exp runs
-        // once per element (an expression template would re-evaluate it at each use).
-        constexpr Eigen::Index chunk = 64;
-        S* p = a.derived().data();
-        const Eigen::Index size = a.size();
-        Eigen::Array<S, chunk, 1> buf;
-        for (Eigen::Index i = 0; i < size; i += chunk) {
-          const Eigen::Index m = std::min(chunk, size - i);
-          Eigen::Map<Eigen::Array<S, Eigen::Dynamic, 1>> v(p + i, m);
-          auto n = buf.head(m);
-          n = v.min(clamp).exp();
-          n = n * (n + S(2));
-          v = v * n / (n + S(2));
+      if constexpr ((int(Derived::Flags) & Eigen::LvalueBit) != 0 &&
+                    (int(Derived::Flags) & Eigen::DirectAccessBit) != 0) {
+        if (detail::contiguous(a)) {
+          // Chunks with e^x held in a register-sized buffer, so exp runs once per element.
+          constexpr Eigen::Index chunk = detail::activation_chunk;
+          S* p = a.derived().data();
+          const Eigen::Index size = a.size();
+          Eigen::Array<S, chunk, 1> buf;
+          for (Eigen::Index i = 0; i < size; i += chunk) {
+            const Eigen::Index m = std::min(chunk, size - i);
+            Eigen::Map<Eigen::Array<S, Eigen::Dynamic, 1>> v(p + i, m);
+            auto n = buf.head(m);
+            n = v.min(clamp).exp();
+            n = n * (n + S(2));
+            v = v * n / (n + S(2));
+          }
+          return;
         }
-      } else {
-        auto e = x.min(clamp).exp();
-        auto n = e * (e + S(2));
-        x = x * n / (n + S(2));
       }
+      auto e = x.min(clamp).exp();
+      auto n = e * (e + S(2));
+      x = x * n / (n + S(2));
       return;
     }
     case activation::tanh:
@@ -95,7 +117,10 @@ void apply_activation(activation f, Eigen::DenseBase<Derived>&& a) {
   apply_activation(f, a);  // blocks and maps passed as temporaries
 }
 
-// d = d ⊙ act'(a): turns ∂L/∂h into ∂L/∂a given the pre-activation a.
+// d = d ⊙ act'(a): turns ∂L/∂h into ∂L/∂a given the pre-activation a. When both are contiguous
+// (plain matrices, columns) silu and mish run in chunks with their exp evaluated once per entry.
+// The formulas are the expression path's; without FMA the bits are too, with FMA the compiler
+// may fuse different multiply-adds in the two (last-bit differences, tests/nn/training.cpp).
 template <class DerivedA, class DerivedD>
 void activation_backward(activation f, const Eigen::DenseBase<DerivedA>& pre,
                          Eigen::DenseBase<DerivedD>& d) {
@@ -103,6 +128,38 @@ void activation_backward(activation f, const Eigen::DenseBase<DerivedA>& pre,
   const auto& x = pre.derived().array();
   auto&& g = d.derived().array();
   constexpr S clamp = constants<S>::exp_clamp;
+  constexpr bool direct = (int(DerivedA::Flags) & Eigen::DirectAccessBit) != 0 &&
+                          (int(DerivedD::Flags) & Eigen::DirectAccessBit) != 0 &&
+                          (int(DerivedD::Flags) & Eigen::LvalueBit) != 0;
+  if constexpr (direct) {
+    if ((f == activation::silu || f == activation::mish) && pre.size() == d.size() &&
+        detail::contiguous(pre) && detail::contiguous(d)) {
+      constexpr Eigen::Index chunk = detail::activation_chunk;
+      using array = Eigen::Array<S, Eigen::Dynamic, 1>;
+      const S* px = pre.derived().data();
+      S* pg = d.derived().data();
+      const Eigen::Index size = d.size();
+      Eigen::Array<S, chunk, 1> buf_a, buf_b;
+      for (Eigen::Index i = 0; i < size; i += chunk) {
+        const Eigen::Index m = std::min(chunk, size - i);
+        const Eigen::Map<const array> xv(px + i, m);
+        Eigen::Map<array> gv(pg + i, m);
+        auto a = buf_a.head(m);
+        if (f == activation::silu) {
+          a = S(1) / (S(1) + (-xv).min(constants<S>::exp_max).exp());  // σ(x)
+          gv = gv * a * (S(1) + xv * (S(1) - a));
+        } else {
+          auto t = buf_b.head(m);
+          a = xv.min(clamp).exp();  // e
+          t = a * (a + S(2));       // n
+          t = t / (t + S(2));       // tanh(softplus(x))
+          a = a / (S(1) + a);       // σ(x)
+          gv = gv * (t + xv * (S(1) - t * t) * a);
+        }
+      }
+      return;
+    }
+  }
   switch (f) {
     case activation::identity:
       return;
@@ -129,6 +186,12 @@ void activation_backward(activation f, const Eigen::DenseBase<DerivedA>& pre,
       return;
     }
   }
+}
+
+template <class DerivedA, class DerivedD>
+void activation_backward(activation f, const Eigen::DenseBase<DerivedA>& pre,
+                         Eigen::DenseBase<DerivedD>&& d) {
+  activation_backward(f, pre, d);  // blocks and maps passed as temporaries
 }
 
 }  // namespace ltldiff::nn

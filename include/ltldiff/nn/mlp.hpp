@@ -1,10 +1,13 @@
 // ltldiff/nn/mlp.hpp — a multilayer perceptron over batches (one column per sample): forward as
 // one matrix product per layer, a hand-written backward pass, optional FiLM conditioning, and
-// all parameters in one flat vector (so optimisers, EMA, clipping and I/O see one buffer).
+// all parameters in one flat vector (so optimisers, EMA, clipping and I/O see one buffer). The
+// training passes keep every buffer in the tape, reused from step to step.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <type_traits>
@@ -14,6 +17,7 @@
 
 #include "ltldiff/error.hpp"
 #include "ltldiff/nn/activation.hpp"
+#include "ltldiff/nn/detail/bf16.hpp"
 #include "ltldiff/nn/fwd.hpp"
 
 namespace ltldiff::nn {
@@ -44,7 +48,9 @@ class mlp_workspace {
   matrix film;  // [γ; β] of the current layer
 };
 
-// What backward needs from a training forward pass.
+// What backward needs from a training forward pass, and backward's own buffers: reused between
+// steps of the same shapes, so after the first step only Eigen's products allocate (their
+// packing buffers).
 template <class Scalar>
 class mlp_tape {
  public:
@@ -54,6 +60,9 @@ class mlp_tape {
   std::vector<matrix> act;   // activated hidden output before FiLM (FiLM only)
   std::vector<matrix> film;  // [γ; β] of each hidden layer (FiLM only)
   std::vector<matrix> next;  // input of layer l + 1 (activated, modulated)
+  // Written by backward: ∂L/∂(pre-activation) and ∂L/∂[γ; β] (FiLM only) of each hidden layer.
+  std::vector<matrix> delta;
+  std::vector<matrix> dfilm;
 };
 
 // Invariant: parameters() holds, for each layer l in order, W_l (out × in, column-major), b_l,
@@ -123,21 +132,29 @@ class mlp {
   }
 
   // The flat parameter vector and views of its blocks. Gradients use the same layout.
-  [[nodiscard]] vector& parameters() noexcept { return params_; }
+  // The mutable views drop the bfloat16 copy (set_half_weights): the weights may change.
+  [[nodiscard]] vector& parameters() noexcept {
+    half_.clear();
+    return params_;
+  }
   [[nodiscard]] const vector& parameters() const noexcept { return params_; }
-  [[nodiscard]] matrix_map weight(std::size_t l) { return mat(params_.data(), l, &block::w); }
+  [[nodiscard]] matrix_map weight(std::size_t l) { return mat(parameters().data(), l, &block::w); }
   [[nodiscard]] const_matrix_map weight(std::size_t l) const {
     return mat(params_.data(), l, &block::w);
   }
-  [[nodiscard]] vector_map bias(std::size_t l) { return vec(params_.data(), l, &block::b); }
+  [[nodiscard]] vector_map bias(std::size_t l) { return vec(parameters().data(), l, &block::b); }
   [[nodiscard]] const_vector_map bias(std::size_t l) const {
     return vec(params_.data(), l, &block::b);
   }
-  [[nodiscard]] matrix_map film_weight(std::size_t l) { return mat(params_.data(), l, &block::f); }
+  [[nodiscard]] matrix_map film_weight(std::size_t l) {
+    return mat(parameters().data(), l, &block::f);
+  }
   [[nodiscard]] const_matrix_map film_weight(std::size_t l) const {
     return mat(params_.data(), l, &block::f);
   }
-  [[nodiscard]] vector_map film_bias(std::size_t l) { return vec(params_.data(), l, &block::fb); }
+  [[nodiscard]] vector_map film_bias(std::size_t l) {
+    return vec(parameters().data(), l, &block::fb);
+  }
   [[nodiscard]] const_vector_map film_bias(std::size_t l) const {
     return vec(params_.data(), l, &block::fb);
   }
@@ -153,6 +170,38 @@ class mlp {
   }
   [[nodiscard]] vector_map film_bias_of(vector& g, std::size_t l) const {
     return vec(g.data(), l, &block::fb);
+  }
+
+  // ---- half-width weights (float networks) ----
+
+  // On: keep a bfloat16 copy of every weight matrix — of the first layer, its leftmost
+  // `first_columns` columns (all by default; a caller that computes the other columns' part once,
+  // like diffusion::conditioned_network, passes its own count) — and use it for the inference
+  // products at batches of at most half_batch_max samples, whose cost is reading the weights.
+  // Accumulation stays in float (nn/detail/bf16.hpp; docs/nn.md). Off, or any mutable access to
+  // the parameters, drops the copy: switch it on once the weights are final.
+  static constexpr Eigen::Index half_batch_max = 8;
+  void set_half_weights(bool on, std::size_t first_columns = SIZE_MAX) {
+    half_.clear();
+    if (!on) return;
+    if constexpr (!std::is_same_v<Scalar, float>) {
+      throw error::create("mlp: bfloat16 weights are for float networks");
+    } else {
+      const auto first = static_cast<Eigen::Index>(std::min(first_columns, input_size()));
+      half_.emplace_back(weight_const(0).leftCols(first));
+      for (std::size_t l = 1; l < blocks_.size(); ++l) half_.emplace_back(weight_const(l));
+    }
+  }
+  [[nodiscard]] bool half_weights() const noexcept { return !half_.empty(); }
+  // Do the products of a batch of B samples read the bfloat16 copy?
+  [[nodiscard]] bool uses_half_weights(Eigen::Index batch) const noexcept {
+    return !half_.empty() && batch <= half_batch_max;
+  }
+  // The bfloat16 copy of layer l's weights (of its first columns for l = 0).
+  [[nodiscard]] const detail::bf16_matrix& half_weight(std::size_t l) const {
+    if (l >= half_.size())
+      throw error::create("mlp: no bfloat16 copy of layer " + std::to_string(l));
+    return half_[l];
   }
 
   // ---- inference ----
@@ -179,6 +228,15 @@ class mlp {
     check_cond(c.rows(), c.cols(), x.cols());
     first_layer(ws, x);
     return run_preactivated(ws, &c);
+  }
+
+  // a = the first x.rows() columns of weight(0) times x (a already widths[1] × B), from the
+  // bfloat16 copy when it holds exactly those columns and the batch is small enough.
+  void first_columns_product(const Eigen::Ref<const matrix>& x, matrix& a) const {
+    if (uses_half_weights(x.cols()) && half_[0].cols() == x.rows())
+      multiply_half(half_[0], x, a);
+    else
+      a.noalias() = weight(0).leftCols(x.rows()) * x;
   }
 
   // The first layer's pre-activation buffer (widths[1] × B), for callers that compute
@@ -219,7 +277,7 @@ class mlp {
                             ws.film.bottomRows(n).array();
       }
       ws.out[l + 1].resize(static_cast<Eigen::Index>(blocks_[l + 1].out), B);
-      ws.out[l + 1].noalias() = weight(l + 1) * ws.out[l];
+      product(l + 1, ws.out[l], ws.out[l + 1]);
       ws.out[l + 1].colwise() += bias(l + 1);
     }
     return ws.out[L - 1];
@@ -233,19 +291,41 @@ class mlp {
     check_input(x.rows(), x.cols());
     require_film(false);
     tape.cond.resize(0, 0);
-    return record(tape, x);
+    tape.input = x;
+    return record(tape);
   }
   const matrix& forward(mlp_tape<Scalar>& tape, const Eigen::Ref<const matrix>& x,
                         const Eigen::Ref<const matrix>& c) const {
     check_input(x.rows(), x.cols());
     check_cond(c.rows(), c.cols(), x.cols());
     tape.cond = c;
-    return record(tape, x);
+    tape.input = x;
+    return record(tape);
+  }
+
+  // The tape's input buffer (input_size × batch), for trainers that assemble each batch in place
+  // rather than copy it in; then forward_recorded() runs the recording pass on it.
+  matrix& record_input(mlp_tape<Scalar>& tape, Eigen::Index batch) const {
+    tape.input.resize(static_cast<Eigen::Index>(input_size()), batch);
+    return tape.input;
+  }
+  const matrix& forward_recorded(mlp_tape<Scalar>& tape) const {
+    check_input(tape.input.rows(), tape.input.cols());
+    require_film(false);
+    tape.cond.resize(0, 0);
+    return record(tape);
+  }
+  const matrix& forward_recorded(mlp_tape<Scalar>& tape, const Eigen::Ref<const matrix>& c) const {
+    check_input(tape.input.rows(), tape.input.cols());
+    check_cond(c.rows(), c.cols(), tape.input.cols());
+    tape.cond = c;
+    return record(tape);
   }
 
   // Adds ∂L/∂θ to `grad` (laid out like parameters()) given dy = ∂L/∂output for the batch
-  // recorded in `tape`. If dx (dc) is given it receives ∂L/∂input (∂L/∂conditioning).
-  void backward(const mlp_tape<Scalar>& tape, const Eigen::Ref<const matrix>& dy, vector& grad,
+  // recorded in `tape`. If dx (dc) is given it receives ∂L/∂input (∂L/∂conditioning). The
+  // tape's backward buffers are reused, so repeated calls of one shape allocate nothing.
+  void backward(mlp_tape<Scalar>& tape, const Eigen::Ref<const matrix>& dy, vector& grad,
                 matrix* dx = nullptr, matrix* dc = nullptr) const {
     const std::size_t L = blocks_.size();
     if (tape.pre.size() != L || tape.input.rows() != static_cast<Eigen::Index>(input_size()))
@@ -254,31 +334,12 @@ class mlp {
       throw dimension_error::create("mlp backward", "output gradient",
                                     {output_size(), tape.input.cols()}, {dy.rows(), dy.cols()});
     if (grad.size() != params_.size()) grad = vector::Zero(params_.size());
-    if (dc != nullptr) *dc = matrix::Zero(tape.cond.rows(), tape.cond.cols());
-    matrix da = dy, dh;
-    for (std::size_t l = L; l-- > 0;) {
-      const matrix& in = l == 0 ? tape.input : tape.next[l - 1];
-      weight_of(grad, l).noalias() += da * in.transpose();
-      bias_of(grad, l) += da.rowwise().sum();
-      if (l == 0) {
-        if (dx != nullptr) *dx = weight(0).transpose() * da;
-        break;
-      }
-      dh.noalias() = weight(l).transpose() * da;  // ∂L/∂(input of layer l)
-      const std::size_t k = l - 1;
-      if (film(k)) {
-        const auto n = static_cast<Eigen::Index>(blocks_[k].out);
-        matrix dfilm(2 * n, dh.cols());
-        dfilm.topRows(n) = dh.cwiseProduct(tape.act[k]);
-        dfilm.bottomRows(n) = dh;
-        film_weight_of(grad, k).noalias() += dfilm * tape.cond.transpose();
-        film_bias_of(grad, k) += dfilm.rowwise().sum();
-        if (dc != nullptr) dc->noalias() += film_weight(k).transpose() * dfilm;
-        dh.array() *= Scalar(1) + tape.film[k].topRows(n).array();
-      }
-      activation_backward(config_.hidden, tape.pre[k], dh);
-      da.swap(dh);
-    }
+    if (dc != nullptr) dc->setZero(tape.cond.rows(), tape.cond.cols());
+    tape.delta.resize(L - 1);
+    tape.dfilm.resize(L - 1);
+    // The output layer reads dy where it lies; each hidden layer k then reads tape.delta[k].
+    backward_layer(tape, L - 1, dy, grad, dx, dc);
+    for (std::size_t l = L - 1; l-- > 0;) backward_layer(tape, l, tape.delta[l], grad, dx, dc);
   }
 
  private:
@@ -315,6 +376,22 @@ class mlp {
     return map(base + blocks_[l].*field, rows_of(l, field));
   }
 
+  // out = W_l in, from the bfloat16 copy when the batch is small enough.
+  void product(std::size_t l, const matrix& in, matrix& out) const {
+    if (uses_half_weights(in.cols()))
+      multiply_half(half_[l], in, out);
+    else
+      out.noalias() = weight(l) * in;
+  }
+
+  // out = W x for the bfloat16 copy W (x: W.cols() × B; out already W.rows() × B).
+  template <class X>
+  static void multiply_half(const detail::bf16_matrix& w, const X& x, matrix& out) {
+    if constexpr (std::is_same_v<Scalar, float>)
+      w.multiply(x.data(), x.outerStride(), x.cols(), out.data(), out.outerStride());
+  }
+  [[nodiscard]] const_matrix_map weight_const(std::size_t l) const { return weight(l); }
+
   void check_input(Eigen::Index rows, Eigen::Index cols) const {
     if (rows != static_cast<Eigen::Index>(input_size()))
       throw dimension_error::create("mlp", "input rows", input_size(), rows);
@@ -336,13 +413,13 @@ class mlp {
 
   void first_layer(mlp_workspace<Scalar>& ws, const Eigen::Ref<const matrix>& x) const {
     matrix& a = first_preactivation(ws, x.cols());
-    a.noalias() = weight(0) * x;
+    first_columns_product(x, a);
     a.colwise() += bias(0);
   }
 
-  const matrix& record(mlp_tape<Scalar>& tape, const Eigen::Ref<const matrix>& x) const {
+  // The training forward on tape.input (and tape.cond with FiLM).
+  const matrix& record(mlp_tape<Scalar>& tape) const {
     const std::size_t L = blocks_.size();
-    tape.input = x;
     tape.pre.resize(L);
     tape.next.resize(L - 1);
     tape.act.resize(L - 1);
@@ -350,21 +427,64 @@ class mlp {
     for (std::size_t l = 0; l < L; ++l) {
       const matrix& in = l == 0 ? tape.input : tape.next[l - 1];
       tape.pre[l].noalias() = weight(l) * in;
-      tape.pre[l].colwise() += bias(l);
-      if (l + 1 == L) break;
-      matrix& h = tape.next[l];
-      h = tape.pre[l];
-      apply_activation(config_.hidden, h);
-      if (film(l)) {
-        const auto n = static_cast<Eigen::Index>(blocks_[l].out);
-        tape.act[l] = h;
-        tape.film[l].noalias() = film_weight(l) * tape.cond;
-        tape.film[l].colwise() += film_bias(l);
-        h.array() = h.array() * (Scalar(1) + tape.film[l].topRows(n).array()) +
-                    tape.film[l].bottomRows(n).array();
+      if (l + 1 == L) {
+        tape.pre[l].colwise() += bias(l);
+        break;
       }
+      if (!film(l)) {
+        bias_activation(l, tape.pre[l], tape.next[l]);
+        continue;
+      }
+      const auto n = static_cast<Eigen::Index>(blocks_[l].out);
+      bias_activation(l, tape.pre[l], tape.act[l]);
+      tape.film[l].noalias() = film_weight(l) * tape.cond;
+      tape.film[l].colwise() += film_bias(l);
+      tape.next[l].array() = tape.act[l].array() * (Scalar(1) + tape.film[l].topRows(n).array()) +
+                             tape.film[l].bottomRows(n).array();
     }
     return tape.pre[L - 1];
+  }
+
+  // pre ← pre + b_l column by column and h = act(pre), in one pass while each column is in
+  // cache (the values of a bias pass, a copy and an activation pass).
+  void bias_activation(std::size_t l, matrix& pre, matrix& h) const {
+    const auto b = bias(l);
+    h.resize(pre.rows(), pre.cols());
+    for (Eigen::Index j = 0; j < pre.cols(); ++j) {
+      auto p = pre.col(j);
+      auto out = h.col(j);
+      p += b;
+      out = p;
+      apply_activation(config_.hidden, out);
+    }
+  }
+
+  // Layer l's part of backward, given da = ∂L/∂(pre-activation of layer l).
+  template <class Delta>
+  void backward_layer(mlp_tape<Scalar>& tape, std::size_t l, const Delta& da, vector& grad,
+                      matrix* dx, matrix* dc) const {
+    const matrix& in = l == 0 ? tape.input : tape.next[l - 1];
+    weight_of(grad, l).noalias() += da * in.transpose();
+    bias_of(grad, l) += da.rowwise().sum();
+    if (l == 0) {
+      if (dx != nullptr) dx->noalias() = weight(0).transpose() * da;
+      return;
+    }
+    const std::size_t k = l - 1;
+    matrix& dh = tape.delta[k];
+    dh.noalias() = weight(l).transpose() * da;  // ∂L/∂(input of layer l)
+    if (film(k)) {
+      const auto n = static_cast<Eigen::Index>(blocks_[k].out);
+      matrix& dfilm = tape.dfilm[k];
+      dfilm.resize(2 * n, dh.cols());
+      dfilm.topRows(n) = dh.cwiseProduct(tape.act[k]);
+      dfilm.bottomRows(n) = dh;
+      film_weight_of(grad, k).noalias() += dfilm * tape.cond.transpose();
+      film_bias_of(grad, k) += dfilm.rowwise().sum();
+      if (dc != nullptr) dc->noalias() += film_weight(k).transpose() * dfilm;
+      dh.array() *= Scalar(1) + tape.film[k].topRows(n).array();
+    }
+    activation_backward(config_.hidden, tape.pre[k], dh);
   }
 
   template <class Engine>
@@ -394,6 +514,7 @@ class mlp {
   mlp_config config_;
   std::vector<block> blocks_;
   vector params_;
+  std::vector<detail::bf16_matrix> half_;  // set_half_weights
 };
 
 }  // namespace ltldiff::nn

@@ -1,5 +1,7 @@
 // ltldiff/nn/optimizer.hpp — Adam / AdamW over a flat parameter vector, gradient-norm clipping,
-// and an exponential moving average of weights.
+// and an exponential moving average of weights. A step is one pass over the parameters in
+// cache-sized chunks (the moments, the weights and optionally the average updated while each
+// chunk is in L1), with the arithmetic of the textbook whole-vector updates.
 #pragma once
 
 #include <algorithm>
@@ -47,28 +49,17 @@ class adam {
 
   [[nodiscard]] adam_options<Scalar>& options() noexcept { return options_; }
   [[nodiscard]] long steps() const noexcept { return step_; }
+  // The first and second moment estimates (before bias correction).
+  [[nodiscard]] const vector& first_moment() const noexcept { return m_; }
+  [[nodiscard]] const vector& second_moment() const noexcept { return v_; }
 
   void step(Eigen::Ref<vector> params, const Eigen::Ref<const vector>& grad) {
-    if (params.size() != m_.size())
-      throw dimension_error::create("adam", "parameter entries", m_.size(), params.size());
-    if (grad.size() != m_.size())
-      throw dimension_error::create("adam", "gradient entries", m_.size(), grad.size());
-    const adam_options<Scalar>& o = options_;
-    ++step_;
-    const Scalar c1 = Scalar(1) - std::pow(o.beta1, Scalar(step_));
-    const Scalar c2 = Scalar(1) - std::pow(o.beta2, Scalar(step_));
-    if (o.weight_decay != 0 && !o.decoupled_weight_decay) {
-      m_ = o.beta1 * m_ + (1 - o.beta1) * (grad + o.weight_decay * params);
-      v_.array() =
-          o.beta2 * v_.array() + (1 - o.beta2) * (grad + o.weight_decay * params).array().square();
-    } else {
-      m_ = o.beta1 * m_ + (1 - o.beta1) * grad;
-      v_.array() = o.beta2 * v_.array() + (1 - o.beta2) * grad.array().square();
-    }
-    if (o.weight_decay != 0 && o.decoupled_weight_decay)
-      params *= Scalar(1) - o.learning_rate * o.weight_decay;
-    params.array() -= o.learning_rate * (m_.array() / c1) / ((v_.array() / c2).sqrt() + o.epsilon);
+    step(params, grad, Scalar(1), nullptr);
   }
+  // One update from the gradient grad · grad_scale (so clipping needs no pass of its own);
+  // with `average`, also average->update(params) of the new parameters, in the same pass.
+  void step(Eigen::Ref<vector> params, const Eigen::Ref<const vector>& grad, Scalar grad_scale,
+            ema<Scalar>* average = nullptr);
 
  private:
   adam_options<Scalar> options_;
@@ -97,20 +88,72 @@ class ema {
       : shadow_(params), decay_(decay), warmup_(warmup) {}
 
   void update(const Eigen::Ref<const vector>& params) {
-    if (params.size() != shadow_.size())
-      throw dimension_error::create("ema", "parameter entries", shadow_.size(), params.size());
-    const Scalar k = Scalar(updates_++);
-    const Scalar d = warmup_ ? std::min(decay_, (1 + k) / (10 + k)) : decay_;
+    check(params.size());
+    const Scalar d = next_decay();
     shadow_ = d * shadow_ + (1 - d) * params;
   }
   [[nodiscard]] const vector& shadow() const noexcept { return shadow_; }
   [[nodiscard]] long updates() const noexcept { return updates_; }
 
  private:
+  friend class adam<Scalar>;  // its step updates the average chunk by chunk
+
+  void check(Eigen::Index size) const {
+    if (size != shadow_.size())
+      throw dimension_error::create("ema", "parameter entries", shadow_.size(), size);
+  }
+  // The decay of the next update; counts it.
+  [[nodiscard]] Scalar next_decay() noexcept {
+    const Scalar k = Scalar(updates_++);
+    return warmup_ ? std::min(decay_, (1 + k) / (10 + k)) : decay_;
+  }
+
   vector shadow_;
   Scalar decay_;
   bool warmup_;
   long updates_ = 0;
 };
+
+template <class Scalar>
+void adam<Scalar>::step(Eigen::Ref<vector> params, const Eigen::Ref<const vector>& grad,
+                        Scalar grad_scale, ema<Scalar>* average) {
+  if (params.size() != m_.size())
+    throw dimension_error::create("adam", "parameter entries", m_.size(), params.size());
+  if (grad.size() != m_.size())
+    throw dimension_error::create("adam", "gradient entries", m_.size(), grad.size());
+  if (average != nullptr) average->check(params.size());
+  const adam_options<Scalar>& o = options_;
+  ++step_;
+  const Scalar c1 = Scalar(1) - std::pow(o.beta1, Scalar(step_));
+  const Scalar c2 = Scalar(1) - std::pow(o.beta2, Scalar(step_));
+  const bool l2 = o.weight_decay != 0 && !o.decoupled_weight_decay;
+  const bool decoupled = o.weight_decay != 0 && o.decoupled_weight_decay;
+  const Scalar shrink = Scalar(1) - o.learning_rate * o.weight_decay;
+  const Scalar d = average != nullptr ? average->next_decay() : Scalar(0);
+  // 512 entries: the five vectors' chunks (10 KB of float) stay in L1 between the updates; a
+  // multiple of every SIMD width, so chunks split no packet.
+  constexpr Eigen::Index chunk = 512;
+  const Eigen::Index size = m_.size();
+  for (Eigen::Index i = 0; i < size; i += chunk) {
+    const Eigen::Index n = std::min(chunk, size - i);
+    auto m = m_.segment(i, n).array();
+    auto v = v_.segment(i, n).array();
+    auto p = params.segment(i, n).array();
+    const auto g = grad.segment(i, n).array() * grad_scale;
+    if (l2) {
+      m = o.beta1 * m + (1 - o.beta1) * (g + o.weight_decay * p);
+      v = o.beta2 * v + (1 - o.beta2) * (g + o.weight_decay * p).square();
+    } else {
+      m = o.beta1 * m + (1 - o.beta1) * g;
+      v = o.beta2 * v + (1 - o.beta2) * g.square();
+    }
+    if (decoupled) p *= shrink;
+    p -= o.learning_rate * (m / c1) / ((v / c2).sqrt() + o.epsilon);
+    if (average != nullptr) {
+      auto s = average->shadow_.segment(i, n).array();
+      s = d * s + (1 - d) * p;
+    }
+  }
+}
 
 }  // namespace ltldiff::nn
