@@ -16,4 +16,6 @@ if(LTLDIFF_BENCH_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(bench_${name} PRIVATE -march=native
                            $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-uninitialized>)
   endforeach()
+  # The smooth robustness kernels are plain loops written for the auto-vectoriser.
+  target_compile_options(bench_robustness PRIVATE -march=native)
 endif()

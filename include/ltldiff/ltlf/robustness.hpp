@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ltldiff/error.hpp"
+#include "ltldiff/ltlf/detail/soft_kernels.hpp"
 #include "ltldiff/ltlf/formula.hpp"
 #include "ltldiff/ltlf/program.hpp"
 
@@ -59,25 +60,16 @@ struct robustness_options {
 
 namespace detail {
 
-// max / min, exact or soft, with ∂/∂x (∂/∂y = 1 − ∂/∂x). Infinite arguments are absorbed
-// exactly: smax(x, −∞) = x, smax(x, +∞) = +∞.
+// The exact semantics' max and min with ∂/∂x (∂/∂y = 1 − ∂/∂x): the subgradient that selects
+// the first argument on ties. The smooth semantics are in detail/soft_kernels.hpp.
 template <class Scalar>
-struct soft_ops {
-  Scalar tau;
-
-  [[nodiscard]] Scalar max(Scalar x, Scalar y) const noexcept {
-    if (tau == 0 || std::isinf(x) || std::isinf(y)) return std::max(x, y);
-    const Scalar m = std::max(x, y);
-    return m + tau * std::log1p(std::exp(-std::abs(x - y) / tau));
+struct exact_ops {
+  [[nodiscard]] static Scalar max(Scalar x, Scalar y) noexcept { return std::max(x, y); }
+  [[nodiscard]] static Scalar min(Scalar x, Scalar y) noexcept { return -std::max(-x, -y); }
+  [[nodiscard]] static Scalar dmax(Scalar x, Scalar y) noexcept {
+    return x >= y ? Scalar(1) : Scalar(0);
   }
-  [[nodiscard]] Scalar min(Scalar x, Scalar y) const noexcept { return -max(-x, -y); }
-  // ∂max(x, y)/∂x: the softmax weight of x (exact: 1 if x ≥ y).
-  [[nodiscard]] Scalar dmax(Scalar x, Scalar y) const noexcept {
-    if (tau == 0 || std::isinf(x) || std::isinf(y)) return x >= y ? Scalar(1) : Scalar(0);
-    const Scalar e = std::exp(-std::abs(x - y) / tau);
-    return x >= y ? Scalar(1) / (1 + e) : e / (1 + e);
-  }
-  [[nodiscard]] Scalar dmin(Scalar x, Scalar y) const noexcept { return dmax(-x, -y); }
+  [[nodiscard]] static Scalar dmin(Scalar x, Scalar y) noexcept { return dmax(-x, -y); }
 };
 
 }  // namespace detail
@@ -114,88 +106,122 @@ class robustness_evaluator {
   Scalar gradient(const signal_view<Scalar>& s, Scalar* grad, robustness_options<Scalar> o = {}) {
     const std::vector<std::size_t>& columns = forward(s, o);
     const std::size_t T = s.steps, m = program_.size();
-    const detail::soft_ops<Scalar> f{o.temperature};
-    adjoint_.assign(m * T, Scalar(0));
-    adjoint_[(m - 1) * T] = 1;
-    for (std::size_t t = 0; t < T; ++t)
-      for (std::size_t p = 0; p < s.props; ++p) grad[s.offset(t, p)] = 0;
+    using E = detail::exact_ops<Scalar>;
+    const bool exact = o.temperature == 0;
+    const detail::soft_temperature<Scalar> f(exact ? Scalar(1) : o.temperature);
+    // Adjoints flow from t to t + 1 only, so the sweep goes block by block of steps in
+    // increasing t, each block over every node, passing what crosses a block's end in carry_.
+    // Only one block of adjoints per node is kept, so they stay in cache; each is zeroed for
+    // the next block right after its node has used it, while it is still in L1.
+    constexpr std::size_t B = detail::soft_block<Scalar>;
+    adjoint_.assign(m * B, Scalar(0));
+    carry_.assign(m, Scalar(0));
+    if (s.prop_stride == 1 && s.step_stride == s.props) {
+      std::fill_n(grad, T * s.props, Scalar(0));
+    } else {
+      for (std::size_t t = 0; t < T; ++t)
+        for (std::size_t p = 0; p < s.props; ++p) grad[s.offset(t, p)] = 0;
+    }
     const auto code = program_.code();
-    for (std::size_t i = m; i-- > 0;) {
-      const instruction ins = code[i];
-      const Scalar* v = values_.data() + i * T;
-      const Scalar* a = values_.data() + ins.a * T;
-      const Scalar* b = values_.data() + ins.b * T;
-      Scalar* g = adjoint_.data() + i * T;
-      Scalar* ga = adjoint_.data() + ins.a * T;
-      Scalar* gb = adjoint_.data() + ins.b * T;
-      const Scalar end = end_value(ins.kind, o.bottom);
-      switch (ins.kind) {
-        case op::true_:
-        case op::false_:
-          break;
-        case op::atom:
-          for (std::size_t t = 0; t < T; ++t) grad[s.offset(t, columns[ins.a])] += g[t];
-          break;
-        case op::not_:
-          for (std::size_t t = 0; t < T; ++t) ga[t] -= g[t];
-          break;
-        case op::and_:
-          for (std::size_t t = 0; t < T; ++t) {
-            const Scalar w = f.dmin(a[t], b[t]);
-            ga[t] += g[t] * w, gb[t] += g[t] * (1 - w);
+    for (std::size_t t0 = 0; t0 < T; t0 += B) {
+      const std::size_t n = std::min(B, T - t0);
+      if (t0 == 0) adjoint_[(m - 1) * B] = 1;
+      for (std::size_t i = m; i-- > 0;) {
+        const instruction ins = code[i];
+        const Scalar* v = values_.data() + i * T + t0;
+        const Scalar* a = values_.data() + ins.a * T + t0;
+        const Scalar* b = values_.data() + ins.b * T + t0;
+        Scalar* g = adjoint_.data() + i * B;
+        Scalar* ga = adjoint_.data() + ins.a * B;
+        Scalar* gb = adjoint_.data() + ins.b * B;
+        Scalar& carry = carry_[i];
+        // The value after the block, for the recursions.
+        const Scalar next = t0 + n < T ? v[n] : end_value(ins.kind, o.bottom);
+        switch (ins.kind) {
+          case op::true_:
+          case op::false_:
+            break;
+          case op::atom:
+            for (std::size_t j = 0; j < n; ++j) grad[s.offset(t0 + j, columns[ins.a])] += g[j];
+            break;
+          case op::not_:
+            for (std::size_t j = 0; j < n; ++j) ga[j] -= g[j];
+            break;
+          // x ∘ y = so·max(sx·x, sy·y): and (−1, −1, −1), or (1, 1, 1), implies (1, −1, 1).
+          case op::and_:
+          case op::or_:
+          case op::implies: {
+            const Scalar so = ins.kind == op::and_ ? -1 : 1;
+            const Scalar sx = ins.kind == op::or_ ? 1 : -1, sy = so;
+            if (!exact) {
+              detail::soft_max_backward(g, ga, a, sx, gb, b, sy, so, n, f.inv_tau);
+              break;
+            }
+            for (std::size_t j = 0; j < n; ++j) {
+              const Scalar w = E::dmax(sx * a[j], sy * b[j]), gs = so * g[j];
+              ga[j] += gs * sx * w, gb[j] += gs * sy * (1 - w);
+            }
+            break;
           }
-          break;
-        case op::or_:
-          for (std::size_t t = 0; t < T; ++t) {
-            const Scalar w = f.dmax(a[t], b[t]);
-            ga[t] += g[t] * w, gb[t] += g[t] * (1 - w);
+          case op::equiv:  // min(max(−a, b), max(−b, a))
+            if (!exact) {
+              detail::soft_equiv_backward(g, ga, gb, a, b, n, f);
+              break;
+            }
+            for (std::size_t j = 0; j < n; ++j) {
+              const Scalar l = E::max(-a[j], b[j]), r = E::max(-b[j], a[j]);
+              const Scalar wl = E::dmin(l, r), wr = 1 - wl;
+              const Scalar u = E::dmax(-a[j], b[j]), z = E::dmax(-b[j], a[j]);
+              ga[j] += g[j] * (-wl * u + wr * (1 - z));
+              gb[j] += g[j] * (wl * (1 - u) - wr * z);
+            }
+            break;
+          case op::next:
+          case op::weak_next:
+            ga[0] += carry;
+            for (std::size_t j = 0; j + 1 < n; ++j) ga[j + 1] += g[j];
+            carry = g[n - 1];
+            break;
+          // Recursions v(t) = h(a(t), b(t), v(t+1)): adjoints flow from t to t + 1.
+          case op::eventually:
+          case op::always: {
+            const Scalar sigma = ins.kind == op::eventually ? 1 : -1;
+            if (!exact) {
+              detail::soft_eventually_backward(g, ga, a, v, n, next, sigma, f.inv_tau, carry);
+              break;
+            }
+            for (std::size_t j = 0; j < n; ++j) {
+              const Scalar w = E::dmax(sigma * a[j], sigma * (j + 1 < n ? v[j + 1] : next));
+              const Scalar gj = g[j] + carry;
+              ga[j] += gj * w;
+              carry = gj * (1 - w);
+            }
+            break;
           }
-          break;
-        case op::implies:  // max(−a, b)
-          for (std::size_t t = 0; t < T; ++t) {
-            const Scalar w = f.dmax(-a[t], b[t]);
-            ga[t] -= g[t] * w, gb[t] += g[t] * (1 - w);
+          // U, W: max(b, min(a, v')); R: min(b, max(a, v')) — the same recursion, dual ops.
+          case op::until:
+          case op::weak_until:
+          case op::release: {
+            const bool r = ins.kind == op::release;
+            if (!exact) {
+              detail::soft_until_backward(g, ga, gb, a, b, v, n, next, Scalar(r ? -1 : 1), f,
+                                          carry);
+              break;
+            }
+            for (std::size_t j = 0; j < n; ++j) {
+              const Scalar vn = j + 1 < n ? v[j + 1] : next;
+              const Scalar inner = r ? E::max(a[j], vn) : E::min(a[j], vn);
+              const Scalar wb = r ? E::dmin(b[j], inner) : E::dmax(b[j], inner);
+              const Scalar wa = r ? E::dmax(a[j], vn) : E::dmin(a[j], vn);
+              const Scalar gj = g[j] + carry;
+              gb[j] += gj * wb;
+              ga[j] += gj * (1 - wb) * wa;
+              carry = gj * (1 - wb) * (1 - wa);
+            }
+            break;
           }
-          break;
-        case op::equiv:  // min(max(−a, b), max(−b, a))
-          for (std::size_t t = 0; t < T; ++t) {
-            const Scalar l = f.max(-a[t], b[t]), r = f.max(-b[t], a[t]);
-            const Scalar wl = f.dmin(l, r), wr = 1 - wl;
-            const Scalar u = f.dmax(-a[t], b[t]), z = f.dmax(-b[t], a[t]);
-            ga[t] += g[t] * (-wl * u + wr * (1 - z));
-            gb[t] += g[t] * (wl * (1 - u) - wr * z);
-          }
-          break;
-        case op::next:
-        case op::weak_next:
-          for (std::size_t t = 0; t + 1 < T; ++t) ga[t + 1] += g[t];
-          break;
-        // Recursions v(t) = h(a(t), b(t), v(t+1)): adjoints flow from t to t + 1.
-        case op::eventually:
-        case op::always:
-          for (std::size_t t = 0; t < T; ++t) {
-            const Scalar next = t + 1 < T ? v[t + 1] : end;
-            const Scalar w = ins.kind == op::eventually ? f.dmax(a[t], next) : f.dmin(a[t], next);
-            ga[t] += g[t] * w;
-            if (t + 1 < T) g[t + 1] += g[t] * (1 - w);
-          }
-          break;
-        // U, W: max(b, min(a, v')); R: min(b, max(a, v')) — the same recursion, dual ops.
-        case op::until:
-        case op::weak_until:
-        case op::release: {
-          const bool r = ins.kind == op::release;
-          for (std::size_t t = 0; t < T; ++t) {
-            const Scalar next = t + 1 < T ? v[t + 1] : end;
-            const Scalar inner = r ? f.max(a[t], next) : f.min(a[t], next);
-            const Scalar wb = r ? f.dmin(b[t], inner) : f.dmax(b[t], inner);
-            const Scalar wa = r ? f.dmax(a[t], next) : f.dmin(a[t], next);
-            gb[t] += g[t] * wb;
-            ga[t] += g[t] * (1 - wb) * wa;
-            if (t + 1 < T) g[t + 1] += g[t] * (1 - wb) * (1 - wa);
-          }
-          break;
         }
+        std::fill_n(g, n, Scalar(0));
       }
     }
     return values_[(m - 1) * T];
@@ -239,7 +265,9 @@ class robustness_evaluator {
     if (!s.names) throw error::create("robustness: the signal has no proposition names");
     const std::vector<std::size_t>& columns = binding_.columns(program_, *s.names);
     const std::size_t T = s.steps, m = program_.size();
-    const detail::soft_ops<Scalar> f{o.temperature};
+    using E = detail::exact_ops<Scalar>;
+    const bool exact = o.temperature == 0;
+    const detail::soft_temperature<Scalar> f(exact ? Scalar(1) : o.temperature);
     values_.resize(m * T);
     const auto code = program_.code();
     for (std::size_t i = 0; i < m; ++i) {
@@ -262,16 +290,29 @@ class robustness_evaluator {
           for (std::size_t t = 0; t < T; ++t) v[t] = -a[t];
           break;
         case op::and_:
-          for (std::size_t t = 0; t < T; ++t) v[t] = f.min(a[t], b[t]);
+          if (!exact)
+            detail::soft_max_pass<Scalar>(v, a, -1, b, -1, -1, T, f);
+          else
+            for (std::size_t t = 0; t < T; ++t) v[t] = E::min(a[t], b[t]);
           break;
         case op::or_:
-          for (std::size_t t = 0; t < T; ++t) v[t] = f.max(a[t], b[t]);
+          if (!exact)
+            detail::soft_max_pass<Scalar>(v, a, 1, b, 1, 1, T, f);
+          else
+            for (std::size_t t = 0; t < T; ++t) v[t] = E::max(a[t], b[t]);
           break;
         case op::implies:
-          for (std::size_t t = 0; t < T; ++t) v[t] = f.max(-a[t], b[t]);
+          if (!exact)
+            detail::soft_max_pass<Scalar>(v, a, -1, b, 1, 1, T, f);
+          else
+            for (std::size_t t = 0; t < T; ++t) v[t] = E::max(-a[t], b[t]);
           break;
         case op::equiv:
-          for (std::size_t t = 0; t < T; ++t) v[t] = f.min(f.max(-a[t], b[t]), f.max(-b[t], a[t]));
+          if (!exact)
+            detail::soft_equiv_pass(v, a, b, T, f);
+          else
+            for (std::size_t t = 0; t < T; ++t)
+              v[t] = E::min(E::max(-a[t], b[t]), E::max(-b[t], a[t]));
           break;
         case op::next:
         case op::weak_next:
@@ -279,21 +320,37 @@ class robustness_evaluator {
           v[T - 1] = end;
           break;
         case op::eventually:
-          v[T - 1] = f.max(a[T - 1], end);
-          for (std::size_t t = T - 1; t-- > 0;) v[t] = f.max(a[t], v[t + 1]);
+          if (!exact) {
+            detail::soft_eventually_pass<Scalar>(v, a, T, end, 1, f);
+            break;
+          }
+          v[T - 1] = E::max(a[T - 1], end);
+          for (std::size_t t = T - 1; t-- > 0;) v[t] = E::max(a[t], v[t + 1]);
           break;
         case op::always:
-          v[T - 1] = f.min(a[T - 1], end);
-          for (std::size_t t = T - 1; t-- > 0;) v[t] = f.min(a[t], v[t + 1]);
+          if (!exact) {
+            detail::soft_eventually_pass<Scalar>(v, a, T, end, -1, f);
+            break;
+          }
+          v[T - 1] = E::min(a[T - 1], end);
+          for (std::size_t t = T - 1; t-- > 0;) v[t] = E::min(a[t], v[t + 1]);
           break;
         case op::until:
         case op::weak_until:
-          v[T - 1] = f.max(b[T - 1], f.min(a[T - 1], end));
-          for (std::size_t t = T - 1; t-- > 0;) v[t] = f.max(b[t], f.min(a[t], v[t + 1]));
+          if (!exact) {
+            detail::soft_until_pass<Scalar>(v, a, b, T, end, 1, f);
+            break;
+          }
+          v[T - 1] = E::max(b[T - 1], E::min(a[T - 1], end));
+          for (std::size_t t = T - 1; t-- > 0;) v[t] = E::max(b[t], E::min(a[t], v[t + 1]));
           break;
         case op::release:
-          v[T - 1] = f.min(b[T - 1], f.max(a[T - 1], end));
-          for (std::size_t t = T - 1; t-- > 0;) v[t] = f.min(b[t], f.max(a[t], v[t + 1]));
+          if (!exact) {
+            detail::soft_until_pass<Scalar>(v, a, b, T, end, -1, f);
+            break;
+          }
+          v[T - 1] = E::min(b[T - 1], E::max(a[T - 1], end));
+          for (std::size_t t = T - 1; t-- > 0;) v[t] = E::min(b[t], E::max(a[t], v[t + 1]));
           break;
       }
     }
@@ -302,7 +359,7 @@ class robustness_evaluator {
 
   program program_;
   detail::binding_cache binding_;
-  std::vector<Scalar> values_, adjoint_;
+  std::vector<Scalar> values_, adjoint_, carry_;
 };
 
 }  // namespace ltldiff::ltlf
