@@ -56,6 +56,15 @@ double step_flops(const ltldiff::nn::mlp<float>& net, Eigen::Index batch) {
   return f;
 }
 
+// steps_per_s and GFLOP/s for a run of one step per iteration.
+void report_rates(benchmark::State& state, double flops) {
+  state.SetItemsProcessed(state.iterations());
+  state.counters["steps_per_s"] =
+      benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 template <class Trainer>
 void run_steps(benchmark::State& state, Trainer& trainer, double flops) {
   std::mt19937_64 rng(1);
@@ -68,11 +77,7 @@ void run_steps(benchmark::State& state, Trainer& trainer, double flops) {
       break;
     }
   }
-  state.SetItemsProcessed(state.iterations());
-  state.counters["steps_per_s"] =
-      benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["GFLOP/s"] =
-      benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  report_rates(state, flops);
 }
 
 void train_denoiser(benchmark::State& state, std::size_t batch) {
@@ -135,12 +140,7 @@ void floor_products(benchmark::State& state, const ltldiff::nn::mlp<float>& net,
     benchmark::DoNotOptimize(grad.data());
     benchmark::DoNotOptimize(d[0].data());
   }
-  const double flops = step_flops(net, batch);
-  state.SetItemsProcessed(state.iterations());
-  state.counters["steps_per_s"] =
-      benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["GFLOP/s"] =
-      benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  report_rates(state, step_flops(net, batch));
 }
 
 void floor_denoiser(benchmark::State& state, Eigen::Index batch) {

@@ -362,7 +362,6 @@ TEMPLATE_TEST_CASE("smooth robustness equals its recursive definition at every s
   std::mt19937_64 rng(seed);
   formula_store s;
   const double eps = std::numeric_limits<Scalar>::epsilon();
-  int compared = 0;
   for (const std::size_t T : {1u, 2u, 15u, 16u, 17u, 255u, 257u, 513u, 1000u, 1025u, 2100u})
     for (const double tau : {0.0, 1e-4, 0.01, 0.1, 1.0, 100.0, 1e6})
       for (int i = 0; i < 8; ++i) {
@@ -386,9 +385,7 @@ TEMPLATE_TEST_CASE("smooth robustness equals its recursive definition at every s
           else
             REQUIRE(std::abs(double(got[t]) - double(want[t])) <= tol);
         }
-        ++compared;
       }
-  CHECK(compared == 11 * 7 * 8);
 }
 
 // The gradient against the exact derivative of the recursive definition (dual numbers): every
