@@ -28,6 +28,8 @@ include(GNUInstallDirs)
 #   ltldiff::diffusion   schedules, denoiser, regressor, LTLMAG   nn + trajectory
 #   ltldiff::arm         arm kinematics, collision, the world, demonstrations
 #                                          Eigen + FCL 0.7 + libccd + nlohmann_json
+#   ltldiff::policy      chunk policies in the arm world      arm + diffusion
+#   ltldiff::experiment  the paper's experiments: cells, tables   policy
 #   ltldiff::http        the chat-model backend of spec       spec + cpp-httplib
 #   ltldiff::ltldiff     every component that could be built
 # A component whose dependency is missing is left out (with a message), so a project that
@@ -74,6 +76,13 @@ elseif(TARGET Eigen3::Eigen)
   message(STATUS "ltldiff: FCL 0.7, libccd or nlohmann_json not found (libfcl-dev, libccd-dev, nlohmann-json3-dev); no ltldiff::arm target")
 endif()
 
+# Policies that act in the arm world (action chunks, training from demonstration folders,
+# batched closed-loop rollouts) and the paper's experiments on them (cells, tables, charts).
+if(TARGET ltldiff_arm AND TARGET ltldiff_diffusion)
+  ltldiff_component(policy ltldiff_arm ltldiff_diffusion)
+  ltldiff_component(experiment ltldiff_policy)
+endif()
+
 # ltldiff::http — the OpenAI-compatible chat model backend (spec/chat_model.hpp), over Debian's
 # compiled cpp-httplib. Optional: without it everything else still builds.
 find_package(PkgConfig QUIET)
@@ -107,6 +116,15 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(ltldiff_strict INTERFACE -Wall -Wextra -Wpedantic -Werror)
 elseif(MSVC)
   target_compile_options(ltldiff_strict INTERFACE /W4 /WX)
+endif()
+
+# The data folder's absolute path lives in this one small object, so no other test or benchmark
+# source depends on where the tree was cloned: with CCACHE_BASEDIR set (.ci/run does), ccache
+# reuses their objects in any clone.
+if(LTLDIFF_BUILD_TESTS OR LTLDIFF_BUILD_BENCHMARKS)
+  add_library(ltldiff_test_data OBJECT tests/support/data_dir.cpp)
+  target_compile_definitions(ltldiff_test_data PRIVATE LTLDIFF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  target_link_libraries(ltldiff_test_data PRIVATE ltldiff_strict)
 endif()
 
 if(LTLDIFF_BUILD_EXAMPLES)

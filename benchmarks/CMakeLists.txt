@@ -6,9 +6,9 @@ option(LTLDIFF_BENCH_NATIVE "Compile the benchmarks with -march=native" ON)
 
 foreach(name eval robustness dfa ref_ddpm ref_train arm world)
   add_executable(bench_${name} ${name}.cpp)
-  target_link_libraries(bench_${name} PRIVATE ltldiff::ltldiff benchmark::benchmark ltldiff_strict)
+  target_link_libraries(bench_${name} PRIVATE ltldiff::ltldiff benchmark::benchmark
+                        ltldiff_test_data ltldiff_strict)
   target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-  target_compile_definitions(bench_${name} PRIVATE LTLDIFF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
 if(LTLDIFF_BENCH_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # GCC 12's own AVX-512 intrinsics (_mm512_undefined_*) trip -W(maybe-)uninitialized.

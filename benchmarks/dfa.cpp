@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "data_dir.hpp"
 #include "formula_families.hpp"
 #include "ltldiff/ltlf.hpp"
 #include "paper_formulas.hpp"
@@ -30,7 +31,7 @@ namespace lf = ltldiff::ltlf;
 namespace su = ltldiff::support;
 
 const std::vector<su::paper_task>& tasks() {
-  static const auto t = su::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt");
+  static const auto t = su::read_paper_formulas(ltldiff::support::data_path("paper_formulas.txt"));
   return t;
 }
 

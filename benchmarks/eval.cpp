@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "data_dir.hpp"
 #include "ltldiff/ltlf.hpp"
 #include "paper_formulas.hpp"
 #include "random_formula.hpp"
@@ -36,7 +37,7 @@ formula_set& get_set(int which) {
   if (!s.formulas.empty()) return s;
   if (which == 0) {
     for (const auto& t :
-         ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt"))
+         ltldiff::support::read_paper_formulas(ltldiff::support::data_path("paper_formulas.txt")))
       s.formulas.push_back(lf::parse(s.store, t.formula));
   } else {
     std::mt19937_64 rng(2026);

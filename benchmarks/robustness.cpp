@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "data_dir.hpp"
 #include "ltldiff/ltlf.hpp"
 #include "paper_formulas.hpp"
 #include "ratio_reporter.hpp"
@@ -31,7 +32,7 @@ struct fixture {
   std::size_t nodes = 0;
   fixture() {
     for (const auto& t :
-         ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt")) {
+         ltldiff::support::read_paper_formulas(ltldiff::support::data_path("paper_formulas.txt"))) {
       evaluators.emplace_back(store, lf::parse(store, t.formula));
       nodes += evaluators.back().code().size();
     }

@@ -10,9 +10,9 @@ target_link_libraries(ltldiff_catch_main PUBLIC Catch2::Catch2)
 # including Eigen, say) fails to build here.
 function(ltldiff_add_tests name component)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ltldiff::${component} ltldiff_catch_main ltldiff_strict)
+  target_link_libraries(${name} PRIVATE ltldiff::${component} ltldiff_catch_main ltldiff_test_data
+                        ltldiff_strict)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_compile_definitions(${name} PRIVATE LTLDIFF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
@@ -50,6 +50,9 @@ ltldiff_add_tests(arm_task_tests arm arm/tasks.cpp)
 ltldiff_add_tests(arm_demo_tests arm arm/demo.cpp)
 ltldiff_add_tests(arm_data_tests arm arm/dataset.cpp)
 
+if(TARGET ltldiff::policy)
+  ltldiff_add_tests(policy_tests policy policy/policy.cpp)
+endif()
 add_subdirectory(cli)
 
 # The package seen from outside: a consumer project built against an installed copy

@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "data_dir.hpp"
 #include "world_driver.hpp"
 
 using namespace ltldiff::arm;
@@ -18,7 +19,7 @@ using ltldiff::arm::test::at_joint;
 namespace {
 
 std::string spec_field(const std::string& name, const std::string& field) {
-  std::ifstream in(std::string(LTLDIFF_DATA_DIR) + "/specs/" + name + ".json");
+  std::ifstream in(ltldiff::support::data_path("specs/") + name + ".json");
   REQUIRE(in);
   std::stringstream ss;
   ss << in.rdbuf();

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "data_dir.hpp"
 #include "ltldiff/ltlf/evaluate.hpp"
 #include "ltldiff/ltlf/parse.hpp"
 #include "ltldiff/ltlf/print.hpp"
@@ -121,7 +122,8 @@ TEST_CASE("random pairs: the equivalence verdict matches the evaluator",
 }
 
 TEST_CASE("the paper's 11 formulas have small minimal automata", "[ltlf][dfa][paper]") {
-  const auto tasks = ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt");
+  const auto tasks =
+      ltldiff::support::read_paper_formulas(ltldiff::support::data_path("paper_formulas.txt"));
   for (const auto& t : tasks) {
     INFO(t.name);
     formula_store s;

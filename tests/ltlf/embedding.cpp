@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "data_dir.hpp"
 #include "ltldiff/ltlf/parse.hpp"
 #include "paper_formulas.hpp"
 
@@ -104,7 +105,8 @@ TEST_CASE("an atom outside the task's propositions is an error naming it", "[ltl
 }
 
 TEST_CASE("the paper's 11 formulas embed with the expected layout", "[ltlf][embedding]") {
-  const auto tasks = ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt");
+  const auto tasks =
+      ltldiff::support::read_paper_formulas(ltldiff::support::data_path("paper_formulas.txt"));
   REQUIRE(tasks.size() == 11);
   for (const auto& t : tasks) {
     INFO(t.name);

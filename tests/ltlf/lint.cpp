@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "data_dir.hpp"
 #include "ltldiff/ltlf/evaluate.hpp"
 #include "ltldiff/ltlf/parse.hpp"
 #include "ltldiff/spec/spec.hpp"
@@ -65,7 +66,8 @@ TEST_CASE("vacuous occurrences", "[ltlf][lint]") {
 TEST_CASE("lint over the paper's 11 specifications", "[ltlf][lint][paper]") {
   // The findings recorded in docs/lint.md.
   std::map<std::string, std::string> findings;
-  for (const auto& entry : std::filesystem::directory_iterator(LTLDIFF_DATA_DIR "/specs")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(ltldiff::support::data_path("specs"))) {
     ltldiff::spec::task_spec t = ltldiff::spec::task_spec::read_file(entry.path().string());
     const lint_report r = lint(t.store(), t.formula(), t.atoms());
     INFO(t.task() << ":\n" << r.to_string());

@@ -6,6 +6,7 @@
 // on every finite trace; see docs/ltlf.md, "The paper's formulas on finite traces".
 #include <catch2/catch.hpp>
 
+#include "data_dir.hpp"
 #include "ltldiff/ltlf.hpp"
 #include "paper_formulas.hpp"
 
@@ -96,7 +97,7 @@ const std::vector<expectation> expectations = {
 
 const std::vector<ltldiff::support::paper_task>& tasks() {
   static const auto t =
-      ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt");
+      ltldiff::support::read_paper_formulas(ltldiff::support::data_path("paper_formulas.txt"));
   return t;
 }
 

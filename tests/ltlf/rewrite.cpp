@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "data_dir.hpp"
 #include "ltldiff/ltlf/evaluate.hpp"
 #include "ltldiff/ltlf/parse.hpp"
 #include "ltldiff/ltlf/print.hpp"
@@ -51,7 +52,7 @@ TEST_CASE("constants are simplified away where they can be", "[ltlf][rewrite]") 
 TEST_CASE("formulas in the paper's operators come back as the same node", "[ltlf][rewrite]") {
   formula_store s;
   for (const auto& t :
-       ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt")) {
+       ltldiff::support::read_paper_formulas(ltldiff::support::data_path("paper_formulas.txt"))) {
     const formula f = parse(s, t.formula);
     CHECK(to_paper_operators(s, f) == f);
   }

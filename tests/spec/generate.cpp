@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include <catch2/catch.hpp>
+#include "data_dir.hpp"
 
 using namespace ltldiff::spec;
 
@@ -201,7 +202,8 @@ TEST_CASE("the prompts are the paper's", "[spec][prompt]") {
 }
 
 TEST_CASE("the system prompt in the header is the one in data/prompts", "[spec][prompt]") {
-  std::ifstream in(LTLDIFF_DATA_DIR "/prompts/paper_system_prompt.txt", std::ios::binary);
+  std::ifstream in(ltldiff::support::data_path("prompts/paper_system_prompt.txt"),
+                   std::ios::binary);
   const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK(file == paper_system_prompt);
 }

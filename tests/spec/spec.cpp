@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "data_dir.hpp"
 #include "ltldiff/ltlf/embedding.hpp"
 #include "ltldiff/ltlf/evaluate.hpp"
 #include "ltldiff/ltlf/read_trace.hpp"
@@ -125,9 +126,11 @@ TEST_CASE("to_json writes a specification that parses back the same", "[spec]") 
 }
 
 TEST_CASE("the paper's 11 task files load and match the appendix table", "[spec][paper]") {
-  const auto paper = ltldiff::support::read_paper_formulas(LTLDIFF_DATA_DIR "/paper_formulas.txt");
+  const auto paper =
+      ltldiff::support::read_paper_formulas(ltldiff::support::data_path("paper_formulas.txt"));
   std::size_t loaded = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(LTLDIFF_DATA_DIR "/specs")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(ltldiff::support::data_path("specs"))) {
     INFO(entry.path());
     task_spec s =
         task_spec::read_file(entry.path().string(), {.unused_propositions_are_errors = true});

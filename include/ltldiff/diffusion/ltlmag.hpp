@@ -47,32 +47,29 @@ enum class method : std::uint8_t {
   return "?";
 }
 
-// Invariant: every policy denoises trajectories of trajectory_traits<Traj>::size scalars; the
-// regressor, if any, reads and writes joint trajectories of agents() of them. The sampler
-// holds pointers: the networks must outlive it. Sampling does not change the sampler (all
-// buffers live in the run's ltlmag_state), so several runs may be in progress at once.
+// Invariant: every policy denoises trajectories of trajectory_size scalars; the regressor, if
+// any, reads and writes joint trajectories of agents() of them. The sampler holds pointers: the
+// networks must outlive it. Sampling does not change the sampler (all buffers live in the run's
+// ltlmag_state), so several runs may be in progress at once.
 //
 // Noise draw order (what makes runs reproducible): with one engine, prepare() draws τ^K as one
 // joint_size × batch matrix and every step with σ > 0 draws one more, column by column (see
 // nn::normal_generator). With one engine per sample, sample j's numbers come from engines[j]
 // alone, in the order a batch of one draws them — so sample j's noise is that of a one-sample
 // run seeded like engines[j], whatever the other samples are.
-template <trajectory::trajectory_like Traj, std::size_t N = trajectory::dynamic>
-class ltlmag_sampler {
+//
+// basic_ltlmag_sampler takes the trajectory size at run time (a policy whose chunk length is a
+// setting); ltlmag_sampler below is the same sampler typed by a trajectory type and agent count.
+template <class Scalar>
+class basic_ltlmag_sampler {
  public:
-  using traits = trajectory::trajectory_traits<Traj>;
-  using scalar = typename traits::scalar;
+  using scalar = Scalar;
   using matrix = Eigen::Matrix<scalar, Eigen::Dynamic, Eigen::Dynamic>;
   using state = ltlmag_state<scalar>;
-  using policies =
-      std::conditional_t<N == trajectory::dynamic, std::vector<const denoiser<scalar>*>,
-                         std::array<const denoiser<scalar>*, N == trajectory::dynamic ? 1 : N>>;
-  static constexpr auto size = static_cast<Eigen::Index>(traits::size);
 
-  ltlmag_sampler(const policies& pi, const regressor<scalar>* g, reverse_plan plan,
-                 sampler_options options = {})
-      : core_(std::vector<const denoiser<scalar>*>(pi.begin(), pi.end()), g, std::move(plan),
-              options, traits::size) {}
+  basic_ltlmag_sampler(std::vector<const denoiser<scalar>*> pi, const regressor<scalar>* g,
+                       reverse_plan plan, sampler_options options, std::size_t trajectory_size)
+      : core_(std::move(pi), g, std::move(plan), options, trajectory_size) {}
 
   [[nodiscard]] std::size_t agents() const noexcept { return core_.agents(); }
   [[nodiscard]] std::size_t joint_size() const noexcept { return core_.joint_size(); }
@@ -137,6 +134,45 @@ class ltlmag_sampler {
     return finish(std::move(s));
   }
 
+ private:
+  // A container of engines (std::span, std::vector, std::array) as a dynamic-extent span, which
+  // the draws take; a single engine as itself.
+  template <class E>
+  [[nodiscard]] static decltype(auto) as_engines(E& e) noexcept {
+    if constexpr (requires {
+                    std::data(e);
+                    std::size(e);
+                  })
+      return std::span<std::remove_reference_t<decltype(*std::data(e))>>(std::data(e),
+                                                                         std::size(e));
+    else
+      return (e);
+  }
+
+  detail::ltlmag_core<scalar> core_;
+};
+
+template <trajectory::trajectory_like Traj, std::size_t N = trajectory::dynamic>
+class ltlmag_sampler
+    : public basic_ltlmag_sampler<typename trajectory::trajectory_traits<Traj>::scalar> {
+ public:
+  using traits = trajectory::trajectory_traits<Traj>;
+  using scalar = typename traits::scalar;
+  using base = basic_ltlmag_sampler<scalar>;
+  using typename base::matrix;
+  using policies =
+      std::conditional_t<N == trajectory::dynamic, std::vector<const denoiser<scalar>*>,
+                         std::array<const denoiser<scalar>*, N == trajectory::dynamic ? 1 : N>>;
+  static constexpr auto size = static_cast<Eigen::Index>(traits::size);
+
+  ltlmag_sampler(const policies& pi, const regressor<scalar>* g, reverse_plan plan,
+                 sampler_options options = {})
+      : base(std::vector<const denoiser<scalar>*>(pi.begin(), pi.end()), g, std::move(plan),
+             options, traits::size) {}
+
+  using base::agents;
+  using base::sample;
+
   // The same, unpacked into trajectory objects.
   template <class Engine>
   [[nodiscard]] std::vector<trajectory::joint_trajectory<Traj, N>> sample_trajectories(
@@ -164,23 +200,6 @@ class ltlmag_sampler {
     }
     return out;
   }
-
- private:
-  // A container of engines (std::span, std::vector, std::array) as a dynamic-extent span, which
-  // the draws take; a single engine as itself.
-  template <class E>
-  [[nodiscard]] static decltype(auto) as_engines(E& e) noexcept {
-    if constexpr (requires {
-                    std::data(e);
-                    std::size(e);
-                  })
-      return std::span<std::remove_reference_t<decltype(*std::data(e))>>(std::data(e),
-                                                                         std::size(e));
-    else
-      return (e);
-  }
-
-  detail::ltlmag_core<scalar> core_;
 };
 
 }  // namespace ltldiff::diffusion

@@ -9,10 +9,8 @@
 #include <vector>
 
 #include "../command.hpp"
-#include "ltldiff/arm/dataset.hpp"
-#include "ltldiff/arm/demo.hpp"
 #include "ltldiff/arm/tasks.hpp"
-#include "ltldiff/ltlf/evaluate.hpp"
+#include "ltldiff/arm/write_dataset.hpp"
 
 namespace ltldiff::cli {
 namespace {
@@ -58,28 +56,7 @@ int run(args& a) {
                      : std::max(1u, std::thread::hardware_concurrency());
   if (q.jobs == 0) throw usage_error::create("--jobs must be at least 1");
   q.options.modulate = !plain;
-  (void)arm::demo_seed(q.seed, q.demos);  // the seed range, checked before any work
 
-  arm::dataset_writer writer(*out, force);  // refuses an existing DIR before any work
-  std::mt19937_64 scene_engine(arm::demo_seed(q.seed, 0));
-  const arm::world start(t.make_scene(scene_engine));
-  arm::dataset_manifest m = arm::describe_dataset(t, start, arm::to_string(q.kind), q.seed,
-                                                  arm::dataset_variants(t, q.kind));
-  // What the kept demos look like: duration, peak joint speed, and which of the task's formulas
-  // (the paper's and every variant, whatever the generator used) their traces satisfy.
-  std::vector<arm::compiled_formula> all;
-  for (const arm::task_variant& v : t.formulas()) all.emplace_back(t, v);
-  std::vector<std::size_t> satisfying(all.size(), 0);
-  double duration = 0, peak = 0;
-  const auto keep = [&](arm::demo&& d, const arm::compiled_formula& f) {
-    const arm::demo_arrays arrays = std::move(d.arrays);
-    const ltlf::trace props = arm::detail::props_trace(t, arrays);
-    for (std::size_t k = 0; k < all.size(); ++k)
-      satisfying[k] += ltlf::holds(all[k].store, all[k].phi, props);
-    duration += double(arrays.steps) * m.dt;
-    peak += arm::peak_joint_speed(arrays, m.dt);
-    writer.add(arm::entry_of(std::move(d), f), arrays);
-  };
   const auto progress = [&](const arm::generation_progress& p) {
     if (quiet) return;
     std::cerr << "\rgen-data " << t.name << " (" << arm::to_string(q.kind) << "): kept " << p.kept
@@ -87,17 +64,17 @@ int run(args& a) {
               << fixed1(p.seconds > 0 ? double(p.kept) / p.seconds : 0.0) << " demos/s"
               << std::flush;
   };
-  const arm::generation_progress p = arm::generate_demos(t, q, keep, progress);
+  const arm::dataset_summary s = arm::write_dataset(t, q, *out, force, progress);
   if (!quiet) std::cerr << '\n';
-  writer.commit(std::move(m));
-  const double n = double(p.kept);
+  const arm::generation_progress& p = s.progress;
   std::cout << "wrote " << *out << ": " << p.kept << " " << t.name << " demonstrations ("
             << arm::to_string(q.kind) << "), " << p.attempts << " attempts over " << p.scenes
-            << " scenes, " << fixed2(p.seconds) << " s (" << fixed1(n / p.seconds)
-            << " demos/s)\n  mean duration " << fixed2(duration / n) << " s, mean peak joint speed "
-            << fixed2(peak / n) << " rad/s\n  satisfied:";
-  for (std::size_t k = 0; k < all.size(); ++k)
-    std::cout << (k ? ", " : " ") << all[k].variant << " " << satisfying[k] << "/" << p.kept;
+            << " scenes, " << fixed2(p.seconds) << " s (" << fixed1(double(p.kept) / p.seconds)
+            << " demos/s)\n  mean duration " << fixed2(s.mean_duration)
+            << " s, mean peak joint speed " << fixed2(s.mean_peak_speed) << " rad/s\n  satisfied:";
+  for (std::size_t k = 0; k < s.satisfying.size(); ++k)
+    std::cout << (k ? ", " : " ") << s.satisfying[k].first << " " << s.satisfying[k].second << "/"
+              << p.kept;
   std::cout << '\n';
   return 0;
 }

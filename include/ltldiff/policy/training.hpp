@@ -1,0 +1,177 @@
+// ltldiff/policy/training.hpp — chunk policies trained from a demonstration folder
+// (docs/demonstrations.md's format): one training window per agent and recorded step (the
+// observation history up to that step, the chunk of actions from it), normalisation fitted on
+// the folder, one denoiser per agent trained by ε-prediction. Same folder, options and seed:
+// the same weights, bit for bit.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <ostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ltldiff/arm/dataset.hpp"
+#include "ltldiff/diffusion/denoiser.hpp"
+#include "ltldiff/diffusion/schedule.hpp"
+#include "ltldiff/error.hpp"
+#include "ltldiff/ltlf/embedding.hpp"
+#include "ltldiff/policy/chunk.hpp"
+#include "ltldiff/policy/chunk_policy.hpp"
+#include "ltldiff/policy/normalizer.hpp"
+
+namespace ltldiff::policy {
+
+struct policy_training {
+  chunk_options chunk;
+  bool conditioned = false;  // LTLDiff's policies: z_φ of each episode's formula as an input
+  std::size_t schedule_steps = 100;
+  std::vector<std::size_t> hidden{256, 256, 256};
+  std::size_t time_size = 64;
+  diffusion::train_options train{.steps = 4000,
+                                 .batch = 256,
+                                 .learning_rate = 1e-3,
+                                 .weight_decay = 1e-6,
+                                 .clip_norm = 1.0,
+                                 .ema_decay = 0.995};
+  // Smallest scale an observation entry is divided by (its units: m, rad, quaternion, flag).
+  // Entries are centred and divided by their standard deviation only where it exceeds this:
+  // the small spreads of 50 scenes, magnified, made policies brittle (docs/policy.md).
+  float observation_floor = 1.0f;
+  float action_floor = 1e-3f;  // smallest half-range of an action entry
+};
+
+// One agent's raw training windows: column j is window j (episodes in order, steps in order).
+struct agent_windows {
+  Eigen::MatrixXf states;     // O × (every recorded state): for fitting the normaliser
+  Eigen::MatrixXf actions;    // 8 × (every recorded action): likewise
+  Eigen::MatrixXf histories;  // S·O × M: states t − S + 1 … t, oldest first (the first repeated
+                              // before the episode's start)
+  Eigen::MatrixXf chunks;      // 8H × M: actions t … t + H − 1, step-major (the last repeated
+                               // past the episode's end)
+  Eigen::MatrixXf embeddings;  // 128 × M, the episode's z_φ; 0 × M unless asked for
+};
+
+// The windows of agent `agent` over the episodes (with their manifest entries).
+[[nodiscard]] inline agent_windows make_windows(const std::vector<arm::demo_arrays>& episodes,
+                                                const std::vector<arm::demo_entry>& entries,
+                                                std::size_t agent, const chunk_options& c,
+                                                bool with_embedding) {
+  c.check();
+  if (episodes.empty()) throw error::create("ltldiff::policy: no episodes to train on");
+  const std::size_t O = episodes.front().observation, S = c.observation_steps, H = c.horizon;
+  constexpr std::size_t A = arm::action_size;
+  std::size_t states = 0, windows = 0;
+  for (const arm::demo_arrays& e : episodes) {
+    if (e.observation != O || agent >= e.agents || e.steps == 0)
+      throw error::create("ltldiff::policy: episode with " + std::to_string(e.steps) + " steps, " +
+                          std::to_string(e.agents) + " agents and " +
+                          std::to_string(e.observation) +
+                          " observation entries cannot give windows for agent " +
+                          std::to_string(agent) + " (" + std::to_string(O) + " entries)");
+    states += e.steps + 1;
+    windows += e.steps;
+  }
+  agent_windows w;
+  const auto I = [](std::size_t v) { return static_cast<Eigen::Index>(v); };
+  w.states.resize(I(O), I(states));
+  w.actions.resize(I(A), I(windows));
+  w.histories.resize(I(S * O), I(windows));
+  w.chunks.resize(I(H * A), I(windows));
+  w.embeddings.resize(with_embedding ? I(ltlf::paper_embedding_dim) : 0, I(windows));
+  std::size_t s = 0, m = 0;
+  for (std::size_t k = 0; k < episodes.size(); ++k) {
+    const arm::demo_arrays& e = episodes[k];
+    const std::size_t n = e.agents;
+    const auto state = [&](std::size_t t) {
+      return Eigen::Map<const Eigen::VectorXf>(e.obs.data() + (t * n + agent) * O, I(O));
+    };
+    const auto action = [&](std::size_t t) {
+      return Eigen::Map<const Eigen::Matrix<double, A, 1>>(e.action.data() + (t * n + agent) * A)
+          .cast<float>();
+    };
+    Eigen::VectorXf z;
+    if (with_embedding) {
+      const std::vector<double>& v = entries.at(k).embedding;
+      if (v.size() != ltlf::paper_embedding_dim)
+        throw error::create("ltldiff::policy: episode " + entries.at(k).dir + " has " +
+                            std::to_string(v.size()) + " embedding numbers, not " +
+                            std::to_string(ltlf::paper_embedding_dim));
+      z = Eigen::Map<const Eigen::VectorXd>(v.data(), I(v.size())).cast<float>();
+    }
+    for (std::size_t t = 0; t <= e.steps; ++t) w.states.col(I(s++)) = state(t);
+    for (std::size_t t = 0; t < e.steps; ++t, ++m) {
+      w.actions.col(I(m)) = action(t);
+      for (std::size_t j = 0; j < S; ++j)
+        w.histories.col(I(m)).segment(I(j * O), I(O)) = state(t + j >= S - 1 ? t + j - (S - 1) : 0);
+      for (std::size_t h = 0; h < H; ++h)
+        w.chunks.col(I(m)).segment(I(h * A), I(A)) = action(std::min(t + h, e.steps - 1));
+      if (with_embedding) w.embeddings.col(I(m)) = z;
+    }
+  }
+  return w;
+}
+
+// Trains the policies of every agent of the dataset in `dir`. `log`, if given, gets a line per
+// agent and the trainer's progress lines. Agent i's weights come from an engine seeded with
+// (seed, i) alone.
+[[nodiscard]] inline policy_set train_policies(const std::filesystem::path& dir,
+                                               const policy_training& o, std::uint64_t seed,
+                                               std::ostream* log = nullptr) {
+  o.chunk.check();
+  const arm::dataset_manifest m = arm::read_manifest(dir);
+  if (m.episodes.empty())
+    throw error::create((dir / "manifest.json").string() + ": the dataset has no episodes");
+  std::vector<arm::demo_arrays> episodes;
+  for (std::size_t k = 0; k < m.episodes.size(); ++k)
+    episodes.push_back(arm::read_episode(dir, m, k));
+  policy_set p;
+  p.task = m.task;
+  p.chunk = o.chunk;
+  p.schedule_steps = o.schedule_steps;
+  const diffusion::noise_schedule schedule =
+      diffusion::noise_schedule::squared_cosine(o.schedule_steps);
+  for (std::size_t i = 0; i < m.agents; ++i) {
+    agent_windows w = make_windows(episodes, m.episodes, i, o.chunk, o.conditioned);
+    normalizer obs = normalizer::moments(w.states, o.observation_floor);
+    normalizer act = normalizer::range(w.actions, o.action_floor);
+    obs.apply(w.histories);
+    act.apply(w.chunks);
+    diffusion::denoiser_config c;
+    c.trajectory_size = o.chunk.chunk_size();
+    c.embedding_size = o.conditioned ? ltlf::paper_embedding_dim : 0;
+    c.observation_size = std::size_t(w.histories.rows());
+    c.time_size = o.time_size;
+    c.hidden = o.hidden;
+    std::seed_seq sequence{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(i)};
+    std::mt19937_64 engine(sequence);
+    diffusion::denoiser<float> net(c, engine);
+    diffusion::denoiser_dataset<float> data;
+    data.trajectories = std::move(w.chunks);
+    if (o.conditioned) {
+      data.conditions.resize(w.embeddings.rows() + w.histories.rows(), w.histories.cols());
+      data.conditions << w.embeddings, w.histories;
+    } else {
+      data.conditions = std::move(w.histories);
+    }
+    if (log != nullptr)
+      *log << "training " << arm::world::agent_name(i) << "'s policy on "
+           << data.trajectories.cols() << " windows of " << m.episodes.size() << " episodes\n"
+           << std::flush;
+    diffusion::train_options t = o.train;
+    if (log == nullptr)
+      t.log = nullptr;
+    else if (t.log == nullptr)
+      t.log = log;
+    (void)diffusion::train(net, schedule, data, t, engine);
+    p.agents.push_back({std::move(net), std::move(obs), std::move(act)});
+  }
+  return p;
+}
+
+}  // namespace ltldiff::policy

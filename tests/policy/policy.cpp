@@ -1,0 +1,249 @@
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <random>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "ltldiff/arm/tasks.hpp"
+#include "ltldiff/arm/write_dataset.hpp"
+#include "ltldiff/policy/chunk_policy.hpp"
+#include "ltldiff/policy/rollout.hpp"
+#include "ltldiff/policy/training.hpp"
+
+using namespace ltldiff;
+using policy::normalizer;
+
+TEST_CASE("normalisers fit moments and ranges with their floors", "[policy][normalizer]") {
+  Eigen::MatrixXf x(3, 4);
+  x << 1, 2, 3, 6,  //
+      0, 0, 0, 0,   //
+      -1, 1, -1, 1;
+  const normalizer m = normalizer::moments(x, 0.5f);
+  CHECK(m.offset(0) == Approx(3.0));
+  CHECK(m.scale(0) == Approx(std::sqrt((4.0 + 1 + 0 + 9) / 4)));
+  CHECK(m.offset(1) == 0.0f);
+  CHECK(m.scale(1) == 0.5f);  // constant: the floor
+  CHECK(m.scale(2) == Approx(1.0));
+  const normalizer r = normalizer::range(x, 0.25f);
+  CHECK(r.offset(0) == Approx(3.5));
+  CHECK(r.scale(0) == Approx(2.5));
+  CHECK(r.scale(1) == 0.25f);
+  Eigen::MatrixXf y = x;
+  r.apply(y);
+  CHECK(y.row(0).minCoeff() == Approx(-1.0));
+  CHECK(y.row(0).maxCoeff() == Approx(1.0));
+  SECTION("stacked steps are normalised alike, and invert undoes apply") {
+    Eigen::MatrixXf two(6, 4);
+    two << x, x;
+    Eigen::MatrixXf back = two;
+    m.apply(two);
+    CHECK(two.topRows(3).isApprox(two.bottomRows(3)));
+    m.invert(two);
+    CHECK((two - back).cwiseAbs().maxCoeff() < 1e-6f);
+  }
+  Eigen::MatrixXf wrong(4, 1);
+  CHECK_THROWS_WITH(m.apply(wrong), Catch::Contains("expected 3, got 4"));
+  CHECK_THROWS_WITH(normalizer::moments(Eigen::MatrixXf(3, 0), 1), Catch::Contains("no samples"));
+  x(1, 1) = NAN;
+  CHECK_THROWS_WITH(normalizer::range(x, 1), Catch::Contains("not all finite"));
+}
+
+namespace {
+
+// Two agents, two observation entries, states numbered so every window entry names its source:
+// obs(t, agent, k) = 100·episode + 10·t + agent + 0.1·k; action(t, agent, d) = -(that) - d.
+arm::demo_arrays numbered(std::size_t episode, std::size_t steps) {
+  arm::demo_arrays a;
+  a.steps = steps;
+  a.agents = 2;
+  a.observation = 2;
+  for (std::size_t t = 0; t <= steps; ++t)
+    for (std::size_t i = 0; i < 2; ++i)
+      for (std::size_t k = 0; k < 2; ++k)
+        a.obs.push_back(float(100 * episode + 10 * t + i) + 0.1f * float(k));
+  for (std::size_t t = 0; t < steps; ++t)
+    for (std::size_t i = 0; i < 2; ++i)
+      for (std::size_t d = 0; d < 8; ++d)
+        a.action.push_back(-double(100 * episode + 10 * t + i) - double(d));
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("training windows: the history before each step, the chunk from it",
+          "[policy][windows]") {
+  const std::vector<arm::demo_arrays> eps{numbered(0, 3), numbered(1, 2)};
+  std::vector<arm::demo_entry> entries(2);
+  entries[0].embedding.assign(128, 0.5);
+  entries[1].embedding.assign(128, -2.0);
+  const policy::chunk_options c{.horizon = 3, .observation_steps = 2, .execute = 2};
+  const policy::agent_windows w = policy::make_windows(eps, entries, 1, c, true);
+  REQUIRE(w.histories.rows() == 4);
+  REQUIRE(w.histories.cols() == 5);  // 3 + 2 steps
+  REQUIRE(w.chunks.rows() == 24);
+  REQUIRE(w.states.cols() == 7);  // 4 + 3 states
+  // The same windows by direct indexing: history states max(0, t-1), t; chunk actions
+  // min(t + h, T - 1).
+  const auto obs = [](std::size_t e, std::size_t t, std::size_t k) {
+    return float(100 * e + 10 * t + 1) + 0.1f * float(k);
+  };
+  const auto act = [](std::size_t e, std::size_t t, std::size_t d) {
+    return float(-double(100 * e + 10 * t + 1) - double(d));
+  };
+  Eigen::Index col = 0;
+  for (std::size_t e = 0; e < 2; ++e) {
+    const std::size_t T = e == 0 ? 3 : 2;
+    for (std::size_t t = 0; t < T; ++t, ++col) {
+      INFO("episode " << e << ", step " << t);
+      for (std::size_t k = 0; k < 2; ++k) {
+        CHECK(w.histories(Eigen::Index(k), col) == obs(e, t == 0 ? 0 : t - 1, k));
+        CHECK(w.histories(Eigen::Index(2 + k), col) == obs(e, t, k));
+      }
+      for (std::size_t h = 0; h < 3; ++h)
+        for (std::size_t d = 0; d < 8; ++d)
+          CHECK(w.chunks(Eigen::Index(h * 8 + d), col) == act(e, std::min(t + h, T - 1), d));
+      CHECK(w.embeddings(0, col) == (e == 0 ? 0.5f : -2.0f));
+    }
+  }
+  CHECK(policy::make_windows(eps, entries, 0, c, false).embeddings.rows() == 0);
+  CHECK_THROWS_WITH(policy::make_windows(eps, entries, 2, c, false),
+                    Catch::Contains("cannot give windows for agent 2"));
+  entries[1].embedding.resize(3);
+  CHECK_THROWS_WITH(policy::make_windows(eps, entries, 0, c, true),
+                    Catch::Contains("has 3 embedding numbers, not 128"));
+}
+
+namespace {
+
+// Untrained (seeded) policies for a task: enough to test files and rollouts.
+policy::policy_set random_policies(const arm::task& t, bool conditioned, std::uint64_t seed) {
+  std::mt19937_64 scene_engine(1);
+  const arm::world w(t.make_scene(scene_engine));
+  policy::policy_set p;
+  p.task = t.name;
+  p.chunk = {.horizon = 4, .observation_steps = 2, .execute = 3};
+  p.schedule_steps = 20;
+  std::mt19937_64 engine(seed);
+  for (std::size_t i = 0; i < t.agents; ++i) {
+    diffusion::denoiser_config c;
+    c.trajectory_size = p.chunk.chunk_size();
+    c.embedding_size = conditioned ? 128 : 0;
+    c.observation_size = std::size_t(2 * w.observation_size());
+    c.hidden = {32, 32};
+    c.time_size = 16;
+    policy::agent_policy a{diffusion::denoiser<float>(c, engine), {}, {}};
+    a.observation.offset = Eigen::VectorXf::Random(w.observation_size());
+    a.observation.scale = Eigen::VectorXf::Constant(w.observation_size(), 1.5f);
+    a.action.offset = Eigen::VectorXf::Zero(8);
+    a.action.scale = Eigen::VectorXf::Constant(8, 0.3f);
+    p.agents.push_back(std::move(a));
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("a policy set survives its safetensors file", "[policy][io]") {
+  const arm::task& t = arm::find_task("lift_barrier");
+  const policy::policy_set p = random_policies(t, true, 5);
+  const policy::policy_set q = policy::from_safetensors(policy::to_safetensors(p));
+  CHECK(q.task == "lift_barrier");
+  CHECK(q.chunk == p.chunk);
+  CHECK(q.schedule_steps == 20);
+  REQUIRE(q.agents.size() == 2);
+  CHECK(q.conditioned());
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(q.agents[i].network.network().mlp().parameters() ==
+          p.agents[i].network.network().mlp().parameters());
+    CHECK(q.agents[i].observation.offset == p.agents[i].observation.offset);
+    CHECK(q.agents[i].action.scale == p.agents[i].action.scale);
+  }
+  SECTION("a file whose parts disagree is refused by name") {
+    nn::safetensors st = policy::to_safetensors(p);
+    st.metadata()["policy.horizon"] = "5";
+    CHECK_THROWS_WITH(policy::from_safetensors(st),
+                      Catch::Contains("pi0.trajectory_size") && Catch::Contains("horizon 5"));
+    st = policy::to_safetensors(p);
+    st.metadata()["policy.execute"] = "9";
+    CHECK_THROWS_WITH(policy::from_safetensors(st), Catch::Contains("execute must be 1 … horizon"));
+    st = policy::to_safetensors(p);
+    st.metadata()["policy.agents"] = "3";
+    CHECK_THROWS_WITH(policy::from_safetensors(st), Catch::Contains("pi2."));
+  }
+}
+
+TEST_CASE("rollouts: same seeds, same episodes; batched like alone", "[policy][rollout]") {
+  const arm::task& t = arm::find_task("lift_barrier");
+  const policy::policy_set p = random_policies(t, false, 9);
+  policy::rollout_options o;
+  o.max_steps = 40;
+  o.sampling_steps = 4;
+  const std::vector<std::uint64_t> seeds{3, 4, 5};
+  std::size_t calls = 0;
+  const auto run = [&](std::span<const std::uint64_t> s) {
+    return policy::run_episodes(t, p, nullptr, Eigen::MatrixXf(0, 1), s, o,
+                                [&](std::size_t, std::size_t, long) { ++calls; });
+  };
+  const std::vector<policy::episode_result> a = run(seeds), b = run(seeds);
+  REQUIRE(a.size() == 3);
+  for (std::size_t e = 0; e < 3; ++e) {
+    CHECK(a[e].seed == seeds[e]);
+    CHECK(a[e].episode.actions == b[e].episode.actions);
+    CHECK(a[e].steps == 40);  // untrained: never succeeds
+    CHECK(a[e].episode.actions.size() == 40);
+    CHECK(a[e].episode.trace.front().size() == 41);
+    CHECK(a[e].decisions == 14);  // ⌈40 / 3⌉
+    // Alone: the same noise and observations; Eigen's products round a batch of one differently
+    // from a batch of three, so the first chunk agrees to rounding.
+    const std::vector<policy::episode_result> one = run(std::span(seeds).subspan(e, 1));
+    for (std::size_t k = 0; k < 3; ++k)
+      for (std::size_t d = 0; d < 16; ++d)
+        CHECK(std::abs(one[0].episode.actions[k][d] - a[e].episode.actions[k][d]) < 1e-4);
+  }
+  CHECK(calls == 14 * 2 + 14 * 3);
+  CHECK(a[0].episode.actions != a[1].episode.actions);
+  const policy::policy_set conditioned = random_policies(t, true, 9);
+  CHECK_THROWS_WITH(policy::run_episodes(t, conditioned, nullptr, Eigen::MatrixXf(0, 1), seeds, o,
+                                         [](auto...) {}),
+                    Catch::Contains("z (128 × 1, or 128 × one per episode)"));
+  CHECK_THROWS_WITH(policy::run_episodes(arm::find_task("pick_meat"), p, nullptr,
+                                         Eigen::MatrixXf(0, 1), seeds, o, [](auto...) {}),
+                    Catch::Contains("trained on 'lift_barrier', not on 'pick_meat'"));
+}
+
+namespace {
+
+// 95% Wilson score interval's lower end (written out here, independently of the library's).
+double wilson_low(double k, double n) {
+  const double z = 1.959963984540054, p = k / n, z2 = z * z;
+  return (p + z2 / (2 * n) - z * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n))) / (1 + z2 / n);
+}
+
+}  // namespace
+
+// The policies' purpose: trained on 50 of the baseline generator's Pick Meat demonstrations,
+// they pick the meat up on scenes they have not seen (evaluation seeds 10^8 + i).
+TEST_CASE("policies trained on 50 Pick Meat demonstrations succeed on new scenes",
+          "[policy][end_to_end]") {
+  const arm::task& t = arm::find_task("pick_meat");
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("ltldiff_policy_test_" + std::to_string(std::random_device{}()));
+  arm::generation_request q;
+  q.kind = arm::generator::baseline;
+  q.demos = 50;
+  (void)arm::write_dataset(t, q, dir, false, [](const auto&) {});
+  policy::policy_training o;
+  o.train.steps = 3000;
+  const policy::policy_set p = policy::train_policies(dir, o, 7);
+  std::filesystem::remove_all(dir);
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t i = 0; i < 20; ++i) seeds.push_back(100'000'000 + i);
+  const auto r =
+      policy::run_episodes(t, p, nullptr, Eigen::MatrixXf(0, 1), seeds, {}, [](auto...) {});
+  double successes = 0;
+  for (const policy::episode_result& e : r) successes += e.success;
+  INFO(successes << " of 20 episodes succeeded");
+  CHECK(wilson_low(successes, 20) >= 0.5);
+}
