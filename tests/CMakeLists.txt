@@ -51,8 +51,12 @@ ltldiff_add_tests(arm_demo_tests arm arm/demo.cpp)
 ltldiff_add_tests(arm_data_tests arm arm/dataset.cpp)
 
 if(TARGET ltldiff::policy)
-  ltldiff_add_tests(policy_tests policy policy/policy.cpp)
+  ltldiff_add_tests(policy_tests policy policy/policy.cpp policy/guidance.cpp)
 endif()
+if(TARGET ltldiff::experiment)
+  ltldiff_add_tests(experiment_tests experiment experiment/results.cpp)
+endif()
+
 add_subdirectory(cli)
 
 # The package seen from outside: a consumer project built against an installed copy

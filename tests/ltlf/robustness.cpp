@@ -89,6 +89,7 @@ struct smooth_reference {
   const formula_store& store;
   const std::vector<std::string>& names;
   std::vector<N> rows;  // row-major, T × names.size()
+  bool prefix = false;  // past the end every temporal operator reads 0 (pending)
 
   [[nodiscard]] std::size_t steps() const { return rows.size() / names.size(); }
   [[nodiscard]] N smax(N x, N y) const {
@@ -118,7 +119,9 @@ struct smooth_reference {
     }
     const std::vector<N> a = (*this)(f[0]);
     const std::vector<N> b = f.arity() == 2 ? (*this)(f[1]) : a;
-    N next = f.is(op::next) || f.is(op::until) || f.is(op::eventually) ? N(bottom) : top;
+    N next = prefix                                                      ? N(0)
+             : f.is(op::next) || f.is(op::until) || f.is(op::eventually) ? N(bottom)
+                                                                         : top;
     for (std::size_t t = T; t-- > 0;) {
       switch (f.kind()) {
         case op::not_:
@@ -195,6 +198,52 @@ TEST_CASE("exact robustness follows the min/max recursions", "[ltlf][robustness]
   // A finite bottom replaces ±∞.
   CHECK(rob("X a", x, {.temperature = 0, .bottom = -10}) == std::vector<double>{-3, 0.5, -10});
   CHECK(rob("false | b", x, {.temperature = 0, .bottom = -10}) == std::vector<double>{-2, 4, -1});
+}
+
+TEST_CASE("a prefix reads every obligation still open at its end as pending",
+          "[ltlf][robustness]") {
+  const std::vector<double> x{1, 2, -3, 0.5, 4, -1};  // (a, b) at steps 0, 1, 2
+  const robustness_options<double> open{.temperature = 0, .bottom = -10, .prefix = true};
+  CHECK(rob("F a", {1, 0, -3, 0, -2, 0}, open) ==
+        std::vector<double>{1, 0, 0});                                 // not yet: pending
+  CHECK(rob("G b", x, open) == std::vector<double>{-1, -1, -1});       // violated stays violated
+  CHECK(rob("G a", {1, 0, 2, 0}, open) == std::vector<double>{0, 0});  // held so far: pending
+  CHECK(rob("X a", x, open) == std::vector<double>{-3, 4, 0});
+  CHECK(rob("WX a", x, open) == std::vector<double>{-3, 4, 0});
+  // G(a -> F b): an a at the end whose b is still due is not held against the prefix.
+  CHECK(rob("G(a -> F b)", {-1, -2, -1, -2, 1, -2}, open) == std::vector<double>{0, 0, 0});
+  CHECK(rob("G(a -> F b)", {-1, -2, -1, -2, 1, -2}, {.temperature = 0, .bottom = -10}) ==
+        std::vector<double>{-1, -1, -1});
+  // Against the recursive definition with pending end values, at every step.
+  std::mt19937_64 rng(23);
+  formula_store s;
+  for (const std::size_t T : {1u, 5u, 40u, 1030u})
+    for (const double tau : {0.0, 0.05, 1.0})
+      for (int i = 0; i < 12; ++i) {
+        const formula f = ltldiff::support::random_formula(s, rng, 5, props);
+        const std::vector<double> v = random_signals<double>(rng, T * 3, 1);
+        robustness_evaluator<double> r(s, f);
+        const std::vector<double> got =
+            r.values_at_each_step(signal_view<double>::row_major(v.data(), T, props),
+                                  {.temperature = tau, .bottom = -3, .prefix = true});
+        const smooth_reference<long double> ref{
+            tau, -3, s, props, std::vector<long double>(v.begin(), v.end()), true};
+        const std::vector<long double> want = ref(f);
+        INFO(to_string(s, f) << " T=" << T << " tau=" << tau);
+        for (std::size_t t = 0; t < T; ++t)
+          REQUIRE(std::abs(got[t] - double(want[t])) <= 1e-12 * (1 + std::sqrt(double(T))));
+        // The gradient along a random direction against the reference's dual numbers.
+        std::vector<double> grad(v.size());
+        (void)r.gradient(signal_view<double>::row_major(v.data(), T, props), grad.data(),
+                         {.temperature = tau, .bottom = -3, .prefix = true});
+        const std::vector<double> u = random_signals<double>(rng, T * 3, 1);
+        std::vector<dual> d;
+        for (std::size_t k = 0; k < v.size(); ++k) d.emplace_back(v[k], u[k]);
+        const smooth_reference<dual> dref{tau, -3, s, props, d, true};
+        double along = 0;
+        for (std::size_t k = 0; k < v.size(); ++k) along += grad[k] * u[k];
+        REQUIRE(std::abs(along - double(dref(f)[0].d)) <= 1e-10 * (1 + std::sqrt(double(T))));
+      }
 }
 
 TEST_CASE("layouts: row-major and column-major tables give the same values", "[ltlf][robustness]") {

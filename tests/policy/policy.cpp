@@ -182,8 +182,10 @@ TEST_CASE("rollouts: same seeds, same episodes; batched like alone", "[policy][r
   o.sampling_steps = 4;
   const std::vector<std::uint64_t> seeds{3, 4, 5};
   std::size_t calls = 0;
+  const policy::task_formulas fs(t);
+  const std::vector<std::size_t> paper{0};
   const auto run = [&](std::span<const std::uint64_t> s) {
-    return policy::run_episodes(t, p, nullptr, Eigen::MatrixXf(0, 1), s, o,
+    return policy::run_episodes(t, p, nullptr, fs, paper, s, o,
                                 [&](std::size_t, std::size_t, long) { ++calls; });
   };
   const std::vector<policy::episode_result> a = run(seeds), b = run(seeds);
@@ -204,12 +206,28 @@ TEST_CASE("rollouts: same seeds, same episodes; batched like alone", "[policy][r
   }
   CHECK(calls == 14 * 2 + 14 * 3);
   CHECK(a[0].episode.actions != a[1].episode.actions);
-  const policy::policy_set conditioned = random_policies(t, true, 9);
-  CHECK_THROWS_WITH(policy::run_episodes(t, conditioned, nullptr, Eigen::MatrixXf(0, 1), seeds, o,
-                                         [](auto...) {}),
-                    Catch::Contains("z (128 × 1, or 128 × one per episode)"));
-  CHECK_THROWS_WITH(policy::run_episodes(arm::find_task("pick_meat"), p, nullptr,
-                                         Eigen::MatrixXf(0, 1), seeds, o, [](auto...) {}),
+  SECTION("conditioned policies are told each episode's formula") {
+    const policy::policy_set conditioned = random_policies(t, true, 9);
+    const std::vector<std::size_t> each{0, 1, 2};
+    const auto told =
+        policy::run_episodes(t, conditioned, nullptr, fs, each, seeds, o, [](auto...) {});
+    const std::vector<std::size_t> second{1};
+    const auto alone = policy::run_episodes(t, conditioned, nullptr, fs, second,
+                                            std::span(seeds).subspan(1, 1), o, [](auto...) {});
+    for (std::size_t d = 0; d < 16; ++d)
+      CHECK(std::abs(told[1].episode.actions[0][d] - alone[0].episode.actions[0][d]) < 1e-4);
+    // The same scene and noise told the paper's formula instead: other actions.
+    const auto paper_told = policy::run_episodes(t, conditioned, nullptr, fs, paper,
+                                                 std::span(seeds).subspan(1, 1), o, [](auto...) {});
+    CHECK(paper_told[0].episode.actions[0] != alone[0].episode.actions[0]);
+  }
+  const std::vector<std::size_t> two{0, 1};
+  CHECK_THROWS_WITH(
+      policy::run_episodes(t, p, nullptr, fs, two, seeds, o, [](auto...) {}),
+      Catch::Contains("formula indices (one, or one per episode): expected 3, got 2"));
+  const policy::task_formulas pick(arm::find_task("pick_meat"));
+  CHECK_THROWS_WITH(policy::run_episodes(arm::find_task("pick_meat"), p, nullptr, pick, paper,
+                                         seeds, o, [](auto...) {}),
                     Catch::Contains("trained on 'lift_barrier', not on 'pick_meat'"));
 }
 
@@ -240,8 +258,9 @@ TEST_CASE("policies trained on 50 Pick Meat demonstrations succeed on new scenes
   std::filesystem::remove_all(dir);
   std::vector<std::uint64_t> seeds;
   for (std::uint64_t i = 0; i < 20; ++i) seeds.push_back(100'000'000 + i);
-  const auto r =
-      policy::run_episodes(t, p, nullptr, Eigen::MatrixXf(0, 1), seeds, {}, [](auto...) {});
+  const policy::task_formulas fs(t);
+  const std::vector<std::size_t> paper{0};
+  const auto r = policy::run_episodes(t, p, nullptr, fs, paper, seeds, {}, [](auto...) {});
   double successes = 0;
   for (const policy::episode_result& e : r) successes += e.success;
   INFO(successes << " of 20 episodes succeeded");

@@ -96,11 +96,14 @@ class basic_ltlmag_sampler {
     core_.draw(s, core_.samples(s), engine);
     return s;
   }
-  // The same with one engine per sample (batch = engines.size()).
+  // The same with one engine per sample (batch = engines.size()). guide: the regressor's own
+  // condition (its embedding rows × 1 or × batch) when it reads more than z (the policy
+  // module's regressor also reads the world state); 0 columns: z.
   template <class Engine>
   [[nodiscard]] state prepare(std::span<Engine> engines, const Eigen::Ref<const matrix>& z,
-                              const Eigen::Ref<const matrix>& observations) const {
-    state s = core_.prepare(static_cast<Eigen::Index>(engines.size()), z, observations);
+                              const Eigen::Ref<const matrix>& observations,
+                              const Eigen::Ref<const matrix>& guide = matrix(0, 0)) const {
+    state s = core_.prepare(static_cast<Eigen::Index>(engines.size()), z, observations, guide);
     core_.draw(s, core_.samples(s), engines);
     return s;
   }
@@ -128,8 +131,9 @@ class basic_ltlmag_sampler {
   }
   template <class Engine>
   [[nodiscard]] matrix sample(std::span<Engine> engines, const Eigen::Ref<const matrix>& z,
-                              const Eigen::Ref<const matrix>& observations) const {
-    state s = prepare(engines, z, observations);
+                              const Eigen::Ref<const matrix>& observations,
+                              const Eigen::Ref<const matrix>& guide = matrix(0, 0)) const {
+    state s = prepare(engines, z, observations, guide);
     while (!s.done()) step(s, engines);
     return finish(std::move(s));
   }

@@ -134,8 +134,10 @@ class regressor_data {
   [[nodiscard]] const noise_schedule& schedule() const noexcept { return *schedule_; }
   [[nodiscard]] Eigen::Index joint_size() const noexcept { return joints_.rows(); }
 
+  // What one training batch holds. `conditions`: each sample's own condition (the regressor's
+  // embedding rows × batch) when the data has one per sample; empty: embedding() for all.
   struct batch {
-    matrix noisy, target;
+    matrix noisy, target, conditions;
     std::vector<std::size_t> t;
     std::vector<Scalar> satisfied;
   };
@@ -176,15 +178,17 @@ class regressor_data {
 // Minimises the regressor loss on batches from `data`, one AdamW step per step() call: draw
 // (noise, targets, labels), forward, loss, backward, clip, AdamW, EMA — what train() runs
 // o.steps times. Every buffer is sized on the first step and reused (only Eigen's matrix products
-// still take their packing buffers from malloc).
+// still take their packing buffers from malloc). Data: regressor_data, or any source with its
+// draw(engine, size, batch&), embedding(), schedule() and joint_size() (the policy module's pool
+// of world-rollout targets, with a condition per sample).
 //
 // Invariant: the regressor and the data outlive the trainer (held by pointer).
-template <class Scalar = float>
+template <class Scalar = float, class Data = regressor_data<Scalar>>
 class regressor_trainer {
  public:
   using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
-  regressor_trainer(regressor<Scalar>& r, regressor_data<Scalar>& data, const train_options& o,
+  regressor_trainer(regressor<Scalar>& r, Data& data, const train_options& o,
                     regressor_loss_weights w = {})
       : r_(&r),
         data_(&data),
@@ -211,7 +215,10 @@ class regressor_trainer {
     const auto nx = static_cast<Eigen::Index>(r_->config().joint_size);
     const auto nz = static_cast<Eigen::Index>(r_->config().embedding_size);
     const auto nt = static_cast<Eigen::Index>(r_->config().time_size);
-    const matrix& z = data_->embedding();
+    const matrix& z =
+        batch_data_.conditions.cols() == batch_ ? batch_data_.conditions : data_->embedding();
+    if (z.rows() != nz)
+      throw dimension_error::create("regressor training", "condition rows", nz, z.rows());
     // The input [τ_all ‖ z ‖ e(t)] (conditioned_network's layout) is assembled in the tape.
     matrix& in = net.record_input(tape_, batch_);
     in.topRows(nx) = batch_data_.noisy;
@@ -233,21 +240,25 @@ class regressor_trainer {
 
  private:
   regressor<Scalar>* r_;
-  regressor_data<Scalar>* data_;
+  Data* data_;
   Eigen::Index batch_;
   regressor_loss_weights weights_;
   detail::optimiser_state<Scalar> optimiser_;
   matrix time_;  // e(t) for every step of the schedule
-  typename regressor_data<Scalar>::batch batch_data_;
+  typename Data::batch batch_data_;
   matrix d_;  // ∂L/∂output
   nn::mlp_tape<Scalar> tape_;
 };
 
 // o.steps steps of regressor_trainer; with EMA on, the averaged weights are the result.
-template <class Scalar, class Engine>
-train_report train(regressor<Scalar>& r, regressor_data<Scalar>& data, const train_options& o,
-                   Engine& engine, regressor_loss_weights w = {}) {
-  regressor_trainer<Scalar> trainer(r, data, o, w);
+template <class Scalar, class Data, class Engine>
+requires requires(Data& d) {
+  d.joint_size();
+  d.schedule();
+}
+train_report train(regressor<Scalar>& r, Data& data, const train_options& o, Engine& engine,
+                   regressor_loss_weights w = {}) {
+  regressor_trainer<Scalar, Data> trainer(r, data, o, w);
   return detail::run_training(trainer, o, engine);
 }
 

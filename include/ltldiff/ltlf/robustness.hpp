@@ -56,6 +56,12 @@ struct robustness_options {
   // and W use its negation. −∞ by default; a finite value keeps every robustness finite
   // (useful for gradients, where −∞ has none).
   Scalar bottom = -std::numeric_limits<Scalar>::infinity();
+  // The signal as a prefix of a longer run (a plan's chunk, a trace still being recorded): one
+  // step past its end every temporal operator reads `pending` instead of ⊥ or ⊤, so an
+  // obligation still open at the end (F, U, X; G, R, W not yet violated) counts as undecided,
+  // neither violated nor met (docs/robustness.md, "Prefixes").
+  bool prefix = false;
+  Scalar pending = 0;
 };
 
 namespace detail {
@@ -136,7 +142,7 @@ class robustness_evaluator {
         Scalar* gb = adjoint_.data() + ins.b * B;
         Scalar& carry = carry_[i];
         // The value after the block, for the recursions.
-        const Scalar next = t0 + n < T ? v[n] : end_value(ins.kind, o.bottom);
+        const Scalar next = t0 + n < T ? v[n] : end_value(ins.kind, o);
         switch (ins.kind) {
           case op::true_:
           case op::false_:
@@ -230,9 +236,12 @@ class robustness_evaluator {
   [[nodiscard]] const program& code() const noexcept { return program_; }
 
  private:
-  // The value one step past the end: bottom for X, U, F; its negation for WX, W, R, G.
-  // (Only the temporal operators read it; no default, so a new operator must choose.)
-  static Scalar end_value(op k, Scalar bottom) noexcept {
+  // The value one step past the end: bottom for X, U, F; its negation for WX, W, R, G; for a
+  // prefix, `pending` for every one. (Only the temporal operators read it; no default, so a new
+  // operator must choose.)
+  static Scalar end_value(op k, const robustness_options<Scalar>& o) noexcept {
+    const Scalar bottom = o.bottom;
+    if (o.prefix) return o.pending;
     switch (k) {
       case op::weak_next:
       case op::weak_until:
@@ -275,7 +284,7 @@ class robustness_evaluator {
       Scalar* v = values_.data() + i * T;
       const Scalar* a = values_.data() + ins.a * T;
       const Scalar* b = values_.data() + ins.b * T;
-      const Scalar end = end_value(ins.kind, o.bottom);
+      const Scalar end = end_value(ins.kind, o);
       switch (ins.kind) {
         case op::true_:
           std::fill_n(v, T, -o.bottom);

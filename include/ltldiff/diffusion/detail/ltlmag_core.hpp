@@ -76,8 +76,11 @@ class ltlmag_core {
   //   A·o × 1      the same column for every sample;
   //   o × A        one column per agent, shared by the batch (the form before per-sample
   //                observations; for A = 1 it is the previous case).
+  // guide: the regressor's condition (its embedding rows × 1 or × batch) where it differs from
+  // the policies' z (a regressor that also reads the world state); 0 columns: z.
   [[nodiscard]] state prepare(Eigen::Index batch, const Eigen::Ref<const matrix>& z,
-                              const Eigen::Ref<const matrix>& obs) const {
+                              const Eigen::Ref<const matrix>& obs,
+                              const Eigen::Ref<const matrix>& guide = matrix(0, 0)) const {
     if (batch <= 0) throw error::create("ltlmag: the batch must have at least one sample");
     const std::vector<std::size_t>& steps = timesteps_;
     const auto o = static_cast<Eigen::Index>(pi_[0]->config().observation_size);
@@ -91,7 +94,12 @@ class ltlmag_core {
           "observation_size × agents)",
           {A * o, batch}, {obs.rows(), obs.cols()});
     // z is read by conditioned policies and by the regressor: one column, or one per sample.
-    if ((conditioned() || guided()) && z.cols() != 1 && z.cols() != batch)
+    const bool own_guide = guide.cols() > 0;
+    if (guided() && own_guide && guide.cols() != 1 && guide.cols() != batch)
+      throw dimension_error::create(
+          "ltlmag", "regressor condition columns (1 for all samples, or 1 per sample)", batch,
+          guide.cols());
+    if ((conditioned() || (guided() && !own_guide)) && z.cols() != 1 && z.cols() != batch)
       throw dimension_error::create(
           "ltlmag", "embedding columns (1 for all samples, or 1 per sample)", batch, z.cols());
     state s;
@@ -108,7 +116,7 @@ class ltlmag_core {
                                      : matrix(obs.col(at));
       p.network().prepare(s.ws_[n], p.condition(p.conditioned() ? matrix(z) : none, on), steps);
     }
-    if (g_ != nullptr) g_->network().prepare(s.g_ws_, z, steps);
+    if (g_ != nullptr) g_->network().prepare(s.g_ws_, own_guide ? guide : z, steps);
     s.x_.resize(static_cast<Eigen::Index>(joint_size()), batch);
     return s;
   }
