@@ -13,7 +13,11 @@ function(ltldiff_add_tests name component)
   target_link_libraries(${name} PRIVATE ltldiff::${component} ltldiff_catch_main ltldiff_test_data
                         ltldiff_strict)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  if(LTLDIFF_TEST_LABEL)  # "long": end-to-end runs the sanitizer preset leaves out
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS ${LTLDIFF_TEST_LABEL})
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  endif()
 endfunction()
 
 ltldiff_add_tests(ltlf_tests ltlf
@@ -55,6 +59,9 @@ if(TARGET ltldiff::policy)
 endif()
 if(TARGET ltldiff::experiment)
   ltldiff_add_tests(experiment_tests experiment experiment/results.cpp)
+  set(LTLDIFF_TEST_LABEL long)
+  ltldiff_add_tests(experiment_cell_tests experiment experiment/cell.cpp)
+  unset(LTLDIFF_TEST_LABEL)
 endif()
 
 add_subdirectory(cli)

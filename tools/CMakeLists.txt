@@ -5,10 +5,11 @@ add_executable(ltldiff_cli ltldiff/main.cpp ltldiff/args.cpp
   ltldiff/commands/equiv.cpp ltldiff/commands/lint.cpp ltldiff/commands/tensors.cpp
   ltldiff/commands/generate.cpp ltldiff/commands/arm.cpp
   ltldiff/commands/task.cpp
-  ltldiff/commands/gen_data.cpp ltldiff/commands/inspect.cpp ltldiff/commands/render.cpp)
+  ltldiff/commands/gen_data.cpp ltldiff/commands/inspect.cpp ltldiff/commands/render.cpp
+  ltldiff/commands/experiment.cpp)
 set_target_properties(ltldiff_cli PROPERTIES OUTPUT_NAME ltldiff)
 target_link_libraries(ltldiff_cli PRIVATE ltldiff::ltlf ltldiff::spec ltldiff::nn ltldiff::arm
-                      ltldiff_strict)
+                      ltldiff::experiment ltldiff_strict)
 target_include_directories(ltldiff_cli PRIVATE common)
 target_compile_definitions(ltldiff_cli PRIVATE LTLDIFF_VERSION="${PROJECT_VERSION}")
 if(TARGET ltldiff::http)

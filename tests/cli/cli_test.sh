@@ -358,6 +358,28 @@ expect_match gen-data-force 0 '^wrote .*: 4 pick_meat demonstrations \(baseline\
   "$bin" gen-data --task pick_meat --demos 4 --seed 3 --generator baseline --out "$tmp/g-ltlf" --force --quiet
 expect_match gen-data-baseline 0 '^variants: paper 4$' -- "$bin" inspect "$tmp/g-ltlf"
 
+# experiment: bad arguments exit 2 naming them, before any work.
+expect experiment-none 2 '' "a sub-command is required (cell, grid or collect)" -- "$bin" experiment
+expect experiment-sub 2 '' "unknown sub-command 'cells'" -- "$bin" experiment cells
+expect experiment-method 2 '' "unknown method 'ltldog'" -- \
+  "$bin" experiment cell --task pick_meat --demos 5 --method ltldog --out "$tmp/c.json"
+expect experiment-task 2 '' "no task 'pick_fish'" -- \
+  "$bin" experiment cell --task pick_fish --demos 5 --method base --out "$tmp/c.json"
+expect experiment-demos 2 '' "--demos must be" -- \
+  "$bin" experiment cell --task pick_meat --demos 0 --method base --out "$tmp/c.json"
+expect experiment-out 2 '' "--out FILE.json is required" -- \
+  "$bin" experiment cell --task pick_meat --demos 5 --method base
+expect experiment-option 2 '' "--tasks is not an option of 'experiment cell'" -- \
+  "$bin" experiment cell --tasks pick_meat --task pick_meat --demos 5 --method base --out "$tmp/c.json"
+expect experiment-shielded 2 '' "the shielded closed loop is not built yet" -- \
+  "$bin" experiment cell --task pick_meat --demos 5 --method shielded --out "$tmp/c.json"
+expect experiment-grid-method 2 '' "unknown method 'fast'" -- \
+  "$bin" experiment grid --methods base,fast --out "$tmp/grid" --print-commands
+expect_match experiment-grid 0 '^ltldiff experiment cell --task lift_barrier --demos 50 --method ltldog_r --cache .*/grid/cache --quiet --jobs 1 --episodes 7 --out .*/grid/lift_barrier-ltldog_r-50\.json$' -- \
+  "$bin" experiment grid --tasks pick_meat,lift_barrier --demos 50 --methods base,ltldog_r \
+  --episodes 7 --out "$tmp/grid" --print-commands
+expect experiment-collect-empty 2 '' "cannot" -- "$bin" experiment collect "$tmp/no-such-folder"
+
 if ((failures)); then
   echo "$failures CLI check(s) failed"
   exit 1

@@ -52,17 +52,20 @@ TEST_CASE("normalisers fit moments and ranges with their floors", "[policy][norm
 
 namespace {
 
-// Two agents, two observation entries, states numbered so every window entry names its source:
-// obs(t, agent, k) = 100·episode + 10·t + agent + 0.1·k; action(t, agent, d) = -(that) - d.
+// Two agents, 12 observation entries, states numbered so every window entry names its source:
+// obs(t, agent, k) = 100·episode + 10·t + agent + 0.01·k; action(t, agent, d) = -(that) - d.
+constexpr std::size_t entries = 12;
+float numbered_obs(std::size_t e, std::size_t t, std::size_t agent, std::size_t k) {
+  return float(100 * e + 10 * t + agent) + 0.01f * float(k);
+}
 arm::demo_arrays numbered(std::size_t episode, std::size_t steps) {
   arm::demo_arrays a;
   a.steps = steps;
   a.agents = 2;
-  a.observation = 2;
+  a.observation = entries;
   for (std::size_t t = 0; t <= steps; ++t)
     for (std::size_t i = 0; i < 2; ++i)
-      for (std::size_t k = 0; k < 2; ++k)
-        a.obs.push_back(float(100 * episode + 10 * t + i) + 0.1f * float(k));
+      for (std::size_t k = 0; k < entries; ++k) a.obs.push_back(numbered_obs(episode, t, i, k));
   for (std::size_t t = 0; t < steps; ++t)
     for (std::size_t i = 0; i < 2; ++i)
       for (std::size_t d = 0; d < 8; ++d)
@@ -75,20 +78,20 @@ arm::demo_arrays numbered(std::size_t episode, std::size_t steps) {
 TEST_CASE("training windows: the history before each step, the chunk from it",
           "[policy][windows]") {
   const std::vector<arm::demo_arrays> eps{numbered(0, 3), numbered(1, 2)};
-  std::vector<arm::demo_entry> entries(2);
-  entries[0].embedding.assign(128, 0.5);
-  entries[1].embedding.assign(128, -2.0);
+  std::vector<arm::demo_entry> entries_of(2);
+  entries_of[0].embedding.assign(128, 0.5);
+  entries_of[1].embedding.assign(128, -2.0);
   const policy::chunk_options c{.horizon = 3, .observation_steps = 2, .execute = 2};
-  const policy::agent_windows w = policy::make_windows(eps, entries, 1, c, true);
-  REQUIRE(w.histories.rows() == 4);
+  const policy::agent_windows w = policy::make_windows(eps, entries_of, 1, c, true);
+  // What agent 1 observes of a state: its 12 entries, then agent 0's opening and TCP (7–10).
+  constexpr Eigen::Index seen = entries + 4;
+  REQUIRE(w.histories.rows() == 2 * seen);
   REQUIRE(w.histories.cols() == 5);  // 3 + 2 steps
   REQUIRE(w.chunks.rows() == 24);
   REQUIRE(w.states.cols() == 7);  // 4 + 3 states
+  REQUIRE(w.states.rows() == seen);
   // The same windows by direct indexing: history states max(0, t-1), t; chunk actions
   // min(t + h, T - 1).
-  const auto obs = [](std::size_t e, std::size_t t, std::size_t k) {
-    return float(100 * e + 10 * t + 1) + 0.1f * float(k);
-  };
   const auto act = [](std::size_t e, std::size_t t, std::size_t d) {
     return float(-double(100 * e + 10 * t + 1) - double(d));
   };
@@ -97,9 +100,14 @@ TEST_CASE("training windows: the history before each step, the chunk from it",
     const std::size_t T = e == 0 ? 3 : 2;
     for (std::size_t t = 0; t < T; ++t, ++col) {
       INFO("episode " << e << ", step " << t);
-      for (std::size_t k = 0; k < 2; ++k) {
-        CHECK(w.histories(Eigen::Index(k), col) == obs(e, t == 0 ? 0 : t - 1, k));
-        CHECK(w.histories(Eigen::Index(2 + k), col) == obs(e, t, k));
+      for (std::size_t j = 0; j < 2; ++j) {
+        const std::size_t state = j == 0 ? (t == 0 ? 0 : t - 1) : t;
+        for (std::size_t k = 0; k < entries; ++k)
+          CHECK(w.histories(Eigen::Index(j) * seen + Eigen::Index(k), col) ==
+                numbered_obs(e, state, 1, k));
+        for (std::size_t k = 0; k < 4; ++k)
+          CHECK(w.histories(Eigen::Index(j) * seen + Eigen::Index(entries + k), col) ==
+                numbered_obs(e, state, 0, 7 + k));
       }
       for (std::size_t h = 0; h < 3; ++h)
         for (std::size_t d = 0; d < 8; ++d)
@@ -107,11 +115,11 @@ TEST_CASE("training windows: the history before each step, the chunk from it",
       CHECK(w.embeddings(0, col) == (e == 0 ? 0.5f : -2.0f));
     }
   }
-  CHECK(policy::make_windows(eps, entries, 0, c, false).embeddings.rows() == 0);
-  CHECK_THROWS_WITH(policy::make_windows(eps, entries, 2, c, false),
+  CHECK(policy::make_windows(eps, entries_of, 0, c, false).embeddings.rows() == 0);
+  CHECK_THROWS_WITH(policy::make_windows(eps, entries_of, 2, c, false),
                     Catch::Contains("cannot give windows for agent 2"));
-  entries[1].embedding.resize(3);
-  CHECK_THROWS_WITH(policy::make_windows(eps, entries, 0, c, true),
+  entries_of[1].embedding.resize(3);
+  CHECK_THROWS_WITH(policy::make_windows(eps, entries_of, 0, c, true),
                     Catch::Contains("has 3 embedding numbers, not 128"));
 }
 
@@ -121,6 +129,8 @@ namespace {
 policy::policy_set random_policies(const arm::task& t, bool conditioned, std::uint64_t seed) {
   std::mt19937_64 scene_engine(1);
   const arm::world w(t.make_scene(scene_engine));
+  const auto seen =
+      Eigen::Index(policy::observed_size(std::size_t(w.observation_size()), t.agents));
   policy::policy_set p;
   p.task = t.name;
   p.chunk = {.horizon = 4, .observation_steps = 2, .execute = 3};
@@ -130,12 +140,12 @@ policy::policy_set random_policies(const arm::task& t, bool conditioned, std::ui
     diffusion::denoiser_config c;
     c.trajectory_size = p.chunk.chunk_size();
     c.embedding_size = conditioned ? 128 : 0;
-    c.observation_size = std::size_t(2 * w.observation_size());
+    c.observation_size = std::size_t(2 * seen);
     c.hidden = {32, 32};
     c.time_size = 16;
     policy::agent_policy a{diffusion::denoiser<float>(c, engine), {}, {}};
-    a.observation.offset = Eigen::VectorXf::Random(w.observation_size());
-    a.observation.scale = Eigen::VectorXf::Constant(w.observation_size(), 1.5f);
+    a.observation.offset = Eigen::VectorXf::Random(seen);
+    a.observation.scale = Eigen::VectorXf::Constant(seen, 1.5f);
     a.action.offset = Eigen::VectorXf::Zero(8);
     a.action.scale = Eigen::VectorXf::Constant(8, 0.3f);
     p.agents.push_back(std::move(a));

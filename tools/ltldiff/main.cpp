@@ -1,4 +1,5 @@
 // ltldiff — command-line front end of the library.
+#include <array>
 #include <iostream>
 #include <span>
 #include <string_view>
@@ -8,6 +9,21 @@
 #ifndef LTLDIFF_VERSION
 #error "LTLDIFF_VERSION comes from the project version in CMakeLists.txt"
 #endif
+
+namespace ltldiff::cli {
+
+extern const command parse_command, check_command, embed_command, robustness_command,
+    monitor_command, dfa_command, equiv_command, lint_command, tensors_command, generate_command,
+    arm_command, task_command, gen_data_command, inspect_command, render_command,
+    experiment_command;
+
+// In the order `ltldiff --help` lists them.
+inline constexpr auto commands = std::to_array<const command*>(
+    {&parse_command, &check_command, &embed_command, &robustness_command, &monitor_command,
+     &dfa_command, &equiv_command, &lint_command, &tensors_command, &generate_command, &arm_command,
+     &task_command, &gen_data_command, &inspect_command, &render_command, &experiment_command});
+
+}  // namespace ltldiff::cli
 
 namespace {
 

@@ -4,6 +4,7 @@
 // before observing again.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 
@@ -38,5 +39,29 @@ struct chunk_options {
 
   bool operator==(const chunk_options&) const = default;
 };
+
+// What agent i's policy observes of one state (docs/policy.md, "Observations"): its own
+// world::observation(i), then for every other agent j in order its opening and TCP position
+// (entries 7–10 of j's observation) — what RoboFactory's global camera shows of the other arms,
+// without which two arms cannot time a joint grasp or lift. obs(j) gives agent j's observation
+// (O numbers).
+inline constexpr std::size_t other_agent_entries = 4;
+inline constexpr std::size_t other_agent_first = 7;
+
+[[nodiscard]] constexpr std::size_t observed_size(std::size_t observation, std::size_t agents) {
+  return observation + (agents - 1) * other_agent_entries;
+}
+
+template <class Obs>
+void observe_state(std::size_t i, std::size_t agents, std::size_t observation, Obs&& obs,
+                   float* out) {
+  const float* own = obs(i);
+  out = std::copy(own, own + observation, out);
+  for (std::size_t j = 0; j < agents; ++j)
+    if (j != i) {
+      const float* other = obs(j) + other_agent_first;
+      out = std::copy(other, other + other_agent_entries, out);
+    }
+}
 
 }  // namespace ltldiff::policy

@@ -171,11 +171,14 @@ struct condition_layout {
     c.setZero();
     for (std::size_t k = 0; k < ltlf::paper_embedding_dim; ++k) c[Eigen::Index(k)] = float(z[k]);
     for (std::size_t i = 0; i < agents; ++i) {
-      const Eigen::VectorXd raw = w.observation(i);
-      Eigen::MatrixXf o = raw.cast<float>();
-      p.agents[i].observation.apply(o);
-      c.segment(Eigen::Index(ltlf::paper_embedding_dim + i * observation),
-                Eigen::Index(observation)) = o;
+      // Agent i's own entries, normalised as its policy normalises them (the head of what it
+      // observes).
+      const auto n = Eigen::Index(observation);
+      const normalizer& norm = p.agents[i].observation;
+      c.segment(Eigen::Index(ltlf::paper_embedding_dim + i * observation), n) =
+          ((w.observation(i).cast<float>() - norm.offset.head(n)).array() /
+           norm.scale.head(n).array())
+              .matrix();
     }
     if (dfa_states > 0)
       c[Eigen::Index(ltlf::paper_embedding_dim + agents * observation +

@@ -115,13 +115,14 @@ template <class Progress>
                    {},
                    sampling_engine(seed)});
   }
-  const Eigen::Index O = eps.empty() ? 0 : eps.front().world.observation_size();
+  const Eigen::Index raw = eps.empty() ? 0 : eps.front().world.observation_size();
+  const auto O = Eigen::Index(observed_size(std::size_t(raw), A));
   for (const agent_policy& a : p.agents)
     if (a.observation.size() != O || a.network.config().observation_size != S * std::size_t(O))
       throw dimension_error::create("ltldiff::policy: run_episodes",
                                     "observation entries (the world's, as trained)", std::size_t(O),
                                     std::size_t(a.observation.size()));
-  if (g != nullptr && (g->layout.agents != A || g->layout.observation != std::size_t(O) ||
+  if (g != nullptr && (g->layout.agents != A || g->layout.observation != std::size_t(raw) ||
                        g->regressor.config().joint_size != A * c.chunk_size()))
     throw error::create(
         "ltldiff::policy: run_episodes: the guide was trained for another task "
@@ -135,10 +136,16 @@ template <class Progress>
     for (std::size_t k = 0; k < P; ++k)
       if (rec.trace[k][s]) letter |= std::uint64_t{1} << k;
     r.dfa_state = formula_of(e).automaton.next(r.dfa_state, letter);
+    std::vector<Eigen::VectorXf> own(A);
+    for (std::size_t j = 0; j < A; ++j) {
+      const Eigen::VectorXd o = r.world.observation(j);
+      own[j] = o.cast<float>();
+    }
     Eigen::VectorXf now(Eigen::Index(A) * O);
     for (std::size_t i = 0; i < A; ++i) {
-      const Eigen::VectorXd raw = r.world.observation(i);
-      Eigen::MatrixXf v = raw.cast<float>();
+      Eigen::MatrixXf v(O, 1);
+      observe_state(
+          i, A, std::size_t(raw), [&](std::size_t j) { return own[j].data(); }, v.data());
       p.agents[i].observation.apply(v);
       now.segment(Eigen::Index(i) * O, O) = v;
     }

@@ -42,7 +42,7 @@ struct policy_training {
   // Smallest scale an observation entry is divided by (its units: m, rad, quaternion, flag).
   // Entries are centred and divided by their standard deviation only where it exceeds this:
   // the small spreads of 50 scenes, magnified, made policies brittle (docs/policy.md).
-  float observation_floor = 1.0f;
+  float observation_floor = 3.0f;
   float action_floor = 1e-3f;  // smallest half-range of an action entry
 };
 
@@ -64,16 +64,18 @@ struct agent_windows {
                                                 bool with_embedding) {
   c.check();
   if (episodes.empty()) throw error::create("ltldiff::policy: no episodes to train on");
-  const std::size_t O = episodes.front().observation, S = c.observation_steps, H = c.horizon;
+  const std::size_t raw = episodes.front().observation, S = c.observation_steps, H = c.horizon;
+  const std::size_t O = observed_size(raw, episodes.front().agents);
   constexpr std::size_t A = arm::action_size;
   std::size_t states = 0, windows = 0;
   for (const arm::demo_arrays& e : episodes) {
-    if (e.observation != O || agent >= e.agents || e.steps == 0)
+    if (e.observation != raw || e.agents != episodes.front().agents || agent >= e.agents ||
+        e.steps == 0 || raw < other_agent_first + other_agent_entries)
       throw error::create("ltldiff::policy: episode with " + std::to_string(e.steps) + " steps, " +
                           std::to_string(e.agents) + " agents and " +
                           std::to_string(e.observation) +
                           " observation entries cannot give windows for agent " +
-                          std::to_string(agent) + " (" + std::to_string(O) + " entries)");
+                          std::to_string(agent) + " (" + std::to_string(raw) + " entries)");
     states += e.steps + 1;
     windows += e.steps;
   }
@@ -88,8 +90,12 @@ struct agent_windows {
   for (std::size_t k = 0; k < episodes.size(); ++k) {
     const arm::demo_arrays& e = episodes[k];
     const std::size_t n = e.agents;
-    const auto state = [&](std::size_t t) {
-      return Eigen::Map<const Eigen::VectorXf>(e.obs.data() + (t * n + agent) * O, I(O));
+    Eigen::VectorXf seen(I(O));
+    const auto state = [&](std::size_t t) -> const Eigen::VectorXf& {
+      observe_state(
+          agent, n, raw, [&](std::size_t j) { return e.obs.data() + (t * n + j) * raw; },
+          seen.data());
+      return seen;
     };
     const auto action = [&](std::size_t t) {
       return Eigen::Map<const Eigen::Matrix<double, A, 1>>(e.action.data() + (t * n + agent) * A)

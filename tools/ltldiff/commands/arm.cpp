@@ -162,7 +162,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command arm_command{
+extern const command arm_command{
     "arm", "Panda forward and inverse kinematics, one joint vector or TCP pose a line",
     "usage: ltldiff arm fk [FILE | -] [--jacobian]\n"
     "       ltldiff arm ik [FILE | -] [--seed S]\n"

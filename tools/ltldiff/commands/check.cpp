@@ -30,7 +30,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command check_command{
+extern const command check_command{
     "check", "check a formula on a finite trace",
     "usage: ltldiff check (FORMULA | -f FILE) (TRACE.csv | - | --trace STEPS) [--positions]\n"
     "\n"

@@ -24,7 +24,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command dfa_command{
+extern const command dfa_command{
     "dfa", "the minimal DFA of a formula",
     "usage: ltldiff dfa (FORMULA | -f FILE) [--dot] [--max-states N] [--max-nodes N]\n"
     "\n"

@@ -35,7 +35,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command embed_command{
+extern const command embed_command{
     "embed", "the paper's AST embedding of a formula",
     "usage: ltldiff embed (FORMULA | -f FILE) --props P1,P2,... [--dim 128] [--format csv|json]\n"
     "\n"

@@ -26,7 +26,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command equiv_command{
+extern const command equiv_command{
     "equiv", "are two formulas equivalent on finite traces?",
     "usage: ltldiff equiv FORMULA1 FORMULA2\n"
     "\n"

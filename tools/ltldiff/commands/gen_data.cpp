@@ -81,7 +81,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command gen_data_command{
+extern const command gen_data_command{
     "gen-data", "a task's demonstration dataset (LTLf-guided or RoboFactory baseline generator)",
     "usage: ltldiff gen-data --task NAME --demos N --out DIR [--seed S] [--generator "
     "ltlf|baseline]\n"

@@ -87,7 +87,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command generate_command{
+extern const command generate_command{
     "generate", "an LTLf specification from a task description, by a language model",
     "usage: ltldiff generate --task-file T.txt (--endpoint URL --model NAME | --replay FILE)\n"
     "                        [-k 10] [--out spec.json] [--record FILE]\n"

@@ -132,7 +132,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command inspect_command{
+extern const command inspect_command{
     "inspect", "a demonstration dataset: its manifest's summary and one line per episode",
     "usage: ltldiff inspect DIR [--json]\n"
     "\n"

@@ -30,7 +30,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command lint_command{
+extern const command lint_command{
     "lint", "check a formula or specification: satisfiable, valid, vacuous, unused",
     "usage: ltldiff lint (FORMULA | -f FILE | SPEC.json) [--props P1,P2,...]\n"
     "\n"

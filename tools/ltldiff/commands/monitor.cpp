@@ -25,7 +25,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command monitor_command{
+extern const command monitor_command{
     "monitor", "four-valued verdicts of a formula on every prefix of a trace",
     "usage: ltldiff monitor (FORMULA | -f FILE) (TRACE.csv | - | --trace STEPS)\n"
     "\n"

@@ -19,7 +19,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command parse_command{
+extern const command parse_command{
     "parse", "print a formula in normal form",
     "usage: ltldiff parse (FORMULA | -f FILE) [--full-parens]\n"
     "\n"

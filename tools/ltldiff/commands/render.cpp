@@ -93,7 +93,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command render_command{
+extern const command render_command{
     "render", "one state of a recorded demonstration as an SVG picture",
     "usage: ltldiff render --episode DIR/episode_NNNNNN --svg out.svg [--step T]\n"
     "\n"

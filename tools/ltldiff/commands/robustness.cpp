@@ -43,7 +43,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command robustness_command{
+extern const command robustness_command{
     "robustness", "quantitative satisfaction of a formula on real-valued signals",
     "usage: ltldiff robustness (FORMULA | -f FILE) SIGNALS.csv [--smooth TEMP] [--bottom B] "
     "[--grad]\n"

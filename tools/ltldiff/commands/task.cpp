@@ -157,7 +157,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command task_command{
+extern const command task_command{
     "task", "the eleven RoboFactory tasks of the arm world: list, show, run the scripted solution",
     "usage: ltldiff task list\n"
     "       ltldiff task show NAME\n"

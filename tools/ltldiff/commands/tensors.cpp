@@ -34,7 +34,7 @@ int run(args& a) {
 
 }  // namespace
 
-const command tensors_command{
+extern const command tensors_command{
     "tensors", "list the tensors and metadata of a safetensors weight file",
     "usage: ltldiff tensors FILE.safetensors\n"
     "\n"

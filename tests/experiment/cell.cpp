@@ -1,0 +1,48 @@
+// One experiment cell end to end: datasets, networks and evaluation, with the cache shared
+// between cells (a long test: excluded from the sanitizer run, see tests/CMakeLists.txt).
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "ltldiff/experiment/cell.hpp"
+
+using namespace ltldiff;
+
+TEST_CASE("a Pick Meat cell: Base policies from 50 demonstrations succeed on new scenes",
+          "[experiment][cell]") {
+  const auto cache = std::filesystem::temp_directory_path() /
+                     ("ltldiff_cell_test_" + std::to_string(std::random_device{}()));
+  experiment::cell_request q;
+  q.task = "pick_meat";
+  q.method = "base";
+  q.demos = 50;
+  q.episodes = 20;
+  q.cache = cache;
+  const experiment::cell_result r = experiment::run_cell(q);
+  INFO(r.successes << " of " << r.episodes << " successes");
+  CHECK(r.episodes == 20);
+  CHECK(r.networks_trained == 1);
+  CHECK(r.ci95[0] >= 0.5);
+  CHECK(r.evaluation_seeds_first == experiment::evaluation_seed_base);
+  CHECK(r.proposition_failures.size() == 3);
+  // The record survives its file.
+  experiment::write_cell(cache / "cell.json", r);
+  CHECK(experiment::read_cell(cache / "cell.json") == r);
+  SECTION("LTLDoG-R reuses Base's policies and trains g_phi alone") {
+    q.method = "ltldog_r";
+    q.guide.train.steps = 200;
+    q.guide.draws = 1;
+    const experiment::cell_result g = experiment::run_cell(q);
+    CHECK(g.networks_trained == 1);
+    CHECK(g.episodes == 20);
+    // Run again: everything from the cache, the same episodes.
+    const experiment::cell_result again = experiment::run_cell(q);
+    CHECK(again.networks_trained == 0);
+    CHECK(again.successes == g.successes);
+    CHECK(again.satisfied == g.satisfied);
+    CHECK(again.mean_steps == g.mean_steps);
+  }
+  std::filesystem::remove_all(cache);
+}
