@@ -1,5 +1,6 @@
 // One experiment cell end to end: datasets, networks and evaluation, with the cache shared
-// between cells (a long test: excluded from the sanitizer run, see tests/CMakeLists.txt).
+// between cells — the policies' purpose, shown on scenes they have not seen (a long test:
+// excluded from the sanitizer run, see tests/CMakeLists.txt).
 #include <filesystem>
 #include <random>
 #include <string>

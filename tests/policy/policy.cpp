@@ -1,13 +1,11 @@
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <random>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
 #include "ltldiff/arm/tasks.hpp"
-#include "ltldiff/arm/write_dataset.hpp"
 #include "ltldiff/policy/chunk_policy.hpp"
 #include "ltldiff/policy/rollout.hpp"
 #include "ltldiff/policy/training.hpp"
@@ -239,40 +237,4 @@ TEST_CASE("rollouts: same seeds, same episodes; batched like alone", "[policy][r
   CHECK_THROWS_WITH(policy::run_episodes(arm::find_task("pick_meat"), p, nullptr, pick, paper,
                                          seeds, o, [](auto...) {}),
                     Catch::Contains("trained on 'lift_barrier', not on 'pick_meat'"));
-}
-
-namespace {
-
-// 95% Wilson score interval's lower end (written out here, independently of the library's).
-double wilson_low(double k, double n) {
-  const double z = 1.959963984540054, p = k / n, z2 = z * z;
-  return (p + z2 / (2 * n) - z * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n))) / (1 + z2 / n);
-}
-
-}  // namespace
-
-// The policies' purpose: trained on 50 of the baseline generator's Pick Meat demonstrations,
-// they pick the meat up on scenes they have not seen (evaluation seeds 10^8 + i).
-TEST_CASE("policies trained on 50 Pick Meat demonstrations succeed on new scenes",
-          "[policy][end_to_end]") {
-  const arm::task& t = arm::find_task("pick_meat");
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("ltldiff_policy_test_" + std::to_string(std::random_device{}()));
-  arm::generation_request q;
-  q.kind = arm::generator::baseline;
-  q.demos = 50;
-  (void)arm::write_dataset(t, q, dir, false, [](const auto&) {});
-  policy::policy_training o;
-  o.train.steps = 3000;
-  const policy::policy_set p = policy::train_policies(dir, o, 7);
-  std::filesystem::remove_all(dir);
-  std::vector<std::uint64_t> seeds;
-  for (std::uint64_t i = 0; i < 20; ++i) seeds.push_back(100'000'000 + i);
-  const policy::task_formulas fs(t);
-  const std::vector<std::size_t> paper{0};
-  const auto r = policy::run_episodes(t, p, nullptr, fs, paper, seeds, {}, [](auto...) {});
-  double successes = 0;
-  for (const policy::episode_result& e : r) successes += e.success;
-  INFO(successes << " of 20 episodes succeeded");
-  CHECK(wilson_low(successes, 20) >= 0.5);
 }

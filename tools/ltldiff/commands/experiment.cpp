@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "../command.hpp"
 #include "ltldiff/arm/svg.hpp"
