@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 # (AVX2/AVX-512 where present), as a user's release build of their own program would be.
 option(LTLDIFF_BENCH_NATIVE "Compile the benchmarks with -march=native" ON)
 
-foreach(name eval robustness dfa ref_ddpm ref_train arm world)
+foreach(name eval robustness dfa ref_ddpm ref_train arm world policy)
   add_executable(bench_${name} ${name}.cpp)
   target_link_libraries(bench_${name} PRIVATE ltldiff::ltldiff benchmark::benchmark
                         ltldiff_test_data ltldiff_strict)

@@ -22,6 +22,7 @@
 #include "ltldiff/detail/read_file.hpp"
 #include "ltldiff/detail/write_file.hpp"
 #include "sample_dataset.hpp"
+#include "temp_dir.hpp"
 
 using namespace ltldiff::arm;
 namespace fs = std::filesystem;
@@ -31,23 +32,6 @@ using ltldiff::arm::test::write_sample_dataset;
 using shape_t = std::vector<std::size_t>;
 
 namespace {
-
-// A fresh folder under the system's temporary directory, removed with everything in it.
-struct temp_dir {
-  fs::path path;
-  temp_dir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() /
-           ("ltldiff_dataset_test_" + std::to_string(rd()) + "_" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~temp_dir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  temp_dir(const temp_dir&) = delete;
-  temp_dir& operator=(const temp_dir&) = delete;
-};
 
 std::string file_bytes(const fs::path& p) {
   return ltldiff::detail::read_file(p);
@@ -234,7 +218,7 @@ TEST_CASE("the npy reader refuses what it cannot read, naming the file", "[arm][
           with_dict("{'descr': '<f8', 'fortran_order': False, 'shape': (2, -1), }"), "a.npy"),
       "a.npy: byte 64: expected a whole number ≥ 0 in 'shape'");
 
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_dataset_test");
   const fs::path file = tmp.path / "a.npy";
   npy::write_npy<double>(file, std::vector<double>(6, 1.0), shape_t{2, 3});
   CHECK(file_bytes(file) == good);
@@ -415,7 +399,7 @@ TEST_CASE("describe_dataset fills the task's fields", "[arm][dataset]") {
 }
 
 TEST_CASE("a written dataset reads back bit for bit", "[arm][dataset]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_dataset_test");
   const task& t = find_task("pick_meat");
   const std::vector<std::uint64_t> seeds{0, 1, 2};
   const dataset_manifest m = write_sample_dataset(tmp.path / "demos", t, seeds);
@@ -452,7 +436,7 @@ TEST_CASE("a written dataset reads back bit for bit", "[arm][dataset]") {
 }
 
 TEST_CASE("the same episodes give the same bytes", "[arm][dataset]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_dataset_test");
   const task& t = find_task("pick_meat");
   (void)write_sample_dataset(tmp.path / "a", t, {4, 5});
   (void)write_sample_dataset(tmp.path / "b", t, {4, 5});
@@ -475,7 +459,7 @@ TEST_CASE("the same episodes give the same bytes", "[arm][dataset]") {
 
 TEST_CASE("an existing folder is replaced only when forced, and only if it is a dataset",
           "[arm][dataset]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_dataset_test");
   const task& t = find_task("pick_meat");
   const fs::path dir = tmp.path / "demos";
   (void)write_sample_dataset(dir, t, {0});
@@ -504,7 +488,7 @@ TEST_CASE("an existing folder is replaced only when forced, and only if it is a 
 }
 
 TEST_CASE("a writer destroyed before commit leaves nothing", "[arm][dataset]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_dataset_test");
   const task& t = find_task("pick_meat");
   const fs::path dir = tmp.path / "sub" / "demos";
   {
@@ -535,7 +519,7 @@ TEST_CASE("a writer destroyed before commit leaves nothing", "[arm][dataset]") {
 }
 
 TEST_CASE("the writer refuses entries and manifests the reader would refuse", "[arm][dataset]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_dataset_test");
   const task& t = find_task("pick_meat");
   const auto [e, arrays] = record_script(t, 0);
   std::mt19937_64 engine(0);
@@ -578,7 +562,7 @@ TEST_CASE("the writer refuses entries and manifests the reader would refuse", "[
 }
 
 TEST_CASE("the reader names the file and the field it refuses", "[arm][dataset]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_dataset_test");
   const task& t = find_task("pick_meat");
   const fs::path dir = tmp.path / "demos";
   const dataset_manifest good = write_sample_dataset(dir, t, {0, 1});

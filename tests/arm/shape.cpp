@@ -54,6 +54,44 @@ TEST_CASE("half extents agree with sampled surfaces", "[arm][shape]") {
   CHECK(half_extent(shape::capsule(0.03, 0.3), {}, Vector3d::UnitZ()) == Approx(0.18));
 }
 
+TEST_CASE("the width between the fingers is the box's within the pads' strip", "[arm][shape]") {
+  // Reference: the extent along u of many samples of the box's volume inside the strip.
+  const auto sampled = [](const shape& s, const frame<>& w, const Vector3d& p, const Vector3d& u,
+                          const Vector3d& across, double pad) {
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    double lo = 1e9, hi = -1e9;
+    for (int n = 0; n < 400000; ++n) {
+      const Vector3d x =
+          w.apply(Vector3d(unit(rng), unit(rng), unit(rng)).cwiseProduct(s.size / 2));
+      if (std::abs(across.dot(x - p)) > pad / 2) continue;
+      lo = std::min(lo, u.dot(x));
+      hi = std::max(hi, u.dot(x));
+    }
+    return hi - lo;
+  };
+  const shape bar = shape::box(0.5, 0.04, 0.1);
+  const Vector3d u = Vector3d::UnitY(), across = Vector3d::UnitX();
+  // A long bar turned 1° across the fingers: its own thickness between them, where its whole
+  // width along the closing axis is 0.04 cos 1° + 0.5 sin 1° ≈ 0.0487.
+  const frame<> turned = frame<>::rotation_z(std::numbers::pi / 180);
+  const Vector3d at(0.2, 0.003, 0.02);
+  const double w = closing_width(bar, turned, at, u, across, 0.02);
+  CHECK(w ==
+        Approx(0.04 / std::cos(std::numbers::pi / 180) + 0.02 * std::tan(std::numbers::pi / 180)));
+  CHECK(w < 2 * half_extent(bar, turned, u) - 0.008);
+  // Turned further and tilted, off centre: against the sampled strip.
+  const frame<> odd =
+      frame<>::offset(0.01, 0, 0) * frame<>::rotation_z(0.5) * frame<>::rotation_x(0.3);
+  const double exact = closing_width(bar, odd, at, u, across, 0.02);
+  CHECK(sampled(bar, odd, at, u, across, 0.02) <= exact + 1e-12);
+  CHECK(sampled(bar, odd, at, u, across, 0.02) > exact - 3e-3);
+  // A strip that misses the box: nothing between the fingers. Round shapes: their whole width.
+  CHECK(closing_width(bar, {}, Vector3d(0.3, 0, 0), u, across, 0.02) == 0);
+  CHECK(closing_width(shape::cylinder(0.03, 0.2), {}, Vector3d::Zero(), u, across, 0.02) ==
+        Approx(0.06));
+}
+
 TEST_CASE("containment with a margin", "[arm][shape]") {
   const shape cube = shape::box(0.04, 0.04, 0.04);
   const frame<> at = frame<>::offset(1, 2, 0.02) * frame<>::rotation_z(std::numbers::pi / 4);

@@ -1,5 +1,6 @@
 #include "ltldiff/arm/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -83,12 +84,13 @@ TEST_CASE("grasp, lift, carry and release a cube", "[arm][world]") {
   drive(w, {at}, {1});
   CHECK(w.held_by(0) == world::npos);
   CHECK(w.collisions().empty());
-  // Closing: the fingers stop at the cube's width along the closing axis (yaw 0.3 relative to
-  // the fingers: 0.04 (cos 0.3 + sin 0.3)), and hold it.
+  // Closing: the fingers stop at the width of the cube between their 0.02-wide pads. Turned
+  // 0.3 against them, its faces cross the pads' strip |x| ≤ 0.01 as the lines
+  // y cos 0.3 ∓ x sin 0.3 = ±0.02 (its corners lie outside the strip): 2 (0.02 + 0.01 sin 0.3) /
+  // cos 0.3 between the strip's edges, less than its whole width 0.04 (cos 0.3 + sin 0.3).
   drive(w, {at}, {-1}, 20);
   REQUIRE(w.holds(0, 0));
-  const double width = 2 * half_extent(cube, w.object(0).pose, w.arm(0).tcp.rotation.col(1));
-  CHECK(2 * w.arm(0).finger == Approx(width));
+  CHECK(2 * w.arm(0).finger == Approx(2 * (0.02 + 0.01 * std::sin(0.3)) / std::cos(0.3)));
   CHECK(w.object(0).ever_held_by == 1);
   // Lifted and carried 0.1 along y, it keeps its place in the hand.
   const frame<> in_hand = w.arm(0).tcp.inverse() * w.object(0).pose;
@@ -191,6 +193,33 @@ TEST_CASE("hands that pull a two-handed object apart lose it", "[arm][world]") {
   move_linear(w, {end0 + up + Vector3d(0, -0.05, 0), end1 + up}, {-1, -1});
   CHECK(w.object(0).holders.empty());
   CHECK(w.object(0).pose.translation.z() == Approx(0.05));
+}
+
+TEST_CASE("hands at different heights tilt a two-handed object in their fingers", "[arm][world]") {
+  object_spec barrier{"barrier", {shape::box(0.04, 0.5, 0.1)}, frame<>::offset(0, 0, 0.05)};
+  barrier.holders_needed = 2;
+  const double pi = std::numbers::pi;
+  world w(scene{{{0, -0.75, pi / 2, panda_rest_pose()}, {0, 0.75, -pi / 2, panda_rest_pose()}},
+                {barrier},
+                {}});
+  const Vector3d end0(0, -0.2, 0.07), end1(0, 0.2, 0.07), up(0, 0, 0.2);
+  drive(w, {reach(w, 0, end0), reach(w, 1, end1)}, {1, 1});
+  drive(w, {reach(w, 0, end0), reach(w, 1, end1)}, {-1, -1}, 20);
+  move_linear(w, {end0 + up, end1 + up}, {-1, -1});
+  REQUIRE(w.object(0).holders.size() == 2);
+  // Panda-1's end 8 cm higher: the bar pivots about the closing axes (world x) by
+  // asin(0.08 / 0.4), its centre halfway up, and both hands keep it.
+  move_linear(w, {end0 + up, end1 + up + Vector3d(0, 0, 0.08)}, {-1, -1});
+  REQUIRE(w.object(0).holders.size() == 2);
+  const frame<>& pose = w.object(0).pose;
+  const double tilt = std::acos(std::clamp(pose.rotation(2, 2), -1.0, 1.0));
+  CHECK(tilt == Approx(std::asin(0.08 / 0.4)).margin(2e-3));
+  CHECK(pose.translation.z() == Approx(0.05 + 0.2 + 0.04).margin(2e-3));
+  // The long axis (local y) rises toward panda-1.
+  CHECK(pose.rotation.col(1).z() == Approx(0.08 / 0.4).margin(2e-3));
+  // Pulling along the bar still parts the grips.
+  move_linear(w, {end0 + up + Vector3d(0, -0.05, 0), end1 + up + Vector3d(0, 0, 0.08)}, {-1, -1});
+  CHECK(w.object(0).holders.empty());
 }
 
 TEST_CASE("held objects do not count as collisions with their holder", "[arm][world]") {

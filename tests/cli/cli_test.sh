@@ -371,8 +371,8 @@ expect experiment-out 2 '' "--out FILE.json is required" -- \
   "$bin" experiment cell --task pick_meat --demos 5 --method base
 expect experiment-option 2 '' "--tasks is not an option of 'experiment cell'" -- \
   "$bin" experiment cell --tasks pick_meat --task pick_meat --demos 5 --method base --out "$tmp/c.json"
-expect experiment-shielded 2 '' "the shielded closed loop is not built yet" -- \
-  "$bin" experiment cell --task pick_meat --demos 5 --method shielded --out "$tmp/c.json"
+expect_match experiment-shielded 0 '^ltldiff experiment cell --task pick_meat --demos 50 --method shielded ' -- \
+  "$bin" experiment grid --tasks pick_meat --demos 50 --methods shielded --out "$tmp/grid" --print-commands
 expect experiment-grid-method 2 '' "unknown method 'fast'" -- \
   "$bin" experiment grid --methods base,fast --out "$tmp/grid" --print-commands
 expect_match experiment-grid 0 '^ltldiff experiment cell --task lift_barrier --demos 50 --method ltldog_r --cache .*/grid/cache --quiet --jobs 1 --episodes 7 --out .*/grid/lift_barrier-ltldog_r-50\.json$' -- \

@@ -26,29 +26,13 @@
 #include "ltldiff/experiment/chart.hpp"
 #include "ltldiff/experiment/paper_results.hpp"
 #include "ltldiff/experiment/tables.hpp"
+#include "temp_dir.hpp"
 
 using namespace ltldiff::experiment;
 namespace fs = std::filesystem;
 using Catch::Matchers::StartsWith;
 
 namespace {
-
-// A fresh folder under the system's temporary directory, removed with everything in it.
-struct temp_dir {
-  fs::path path;
-  temp_dir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() /
-           ("ltldiff_results_test_" + std::to_string(rd()) + "_" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~temp_dir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  temp_dir(const temp_dir&) = delete;
-  temp_dir& operator=(const temp_dir&) = delete;
-};
 
 // A cell of a paper task with `successes` of `episodes`; the other figures fixed.
 cell_result make_cell(const std::string& task, const std::string& method, std::size_t demos,
@@ -177,7 +161,7 @@ TEST_CASE("method_title names each method and refuses other keys", "[experiment]
 // A cell's JSON
 
 TEST_CASE("a cell reads back from its file exactly", "[experiment][cell][json]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_results_test");
   cell_result c = make_cell("lift_barrier", "ltldiff", 100, 17, 20);
   c.satisfied = 18;
   set_rates(c);
@@ -339,7 +323,7 @@ TEST_CASE("the cell reader names the file and the field it refuses", "[experimen
 
 TEST_CASE("read_cell and write_cell name the file; a bad cell is not written",
           "[experiment][cell][json]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_results_test");
   const fs::path missing = tmp.path / "none.json";
   CHECK_THROWS_WITH(read_cell(missing), "cannot open cell result '" + missing.string() +
                                             "': No such file or directory");
@@ -462,7 +446,7 @@ void write_grid(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("collect reads the cell files of a folder in name order", "[experiment][collect]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_results_test");
   write_grid(tmp.path);
   const std::vector<cell_result> cells = collect(tmp.path);
   REQUIRE(cells.size() == 12);
@@ -475,7 +459,7 @@ TEST_CASE("collect reads the cell files of a folder in name order", "[experiment
 }
 
 TEST_CASE("collect refuses two files of one cell, naming both", "[experiment][collect]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_results_test");
   write_grid(tmp.path);
   ltldiff::detail::write_file(tmp.path / "b_again.json", hand_written_cell);
   CHECK_THROWS_WITH(collect(tmp.path),
@@ -494,7 +478,7 @@ TEST_CASE("collect refuses two files of one cell, naming both", "[experiment][co
 }
 
 TEST_CASE("collect reproduces a hand-made Table 1", "[experiment][collect][tables]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_results_test");
   write_grid(tmp.path);
   const std::string expected =
       "| Agents | Task | 50 · Base | 50 · LTLDoG-R | 50 · LTLDiff | 50 · Shielded | 100 · Base | "
@@ -542,7 +526,7 @@ TEST_CASE("collect reproduces a hand-made Table 1", "[experiment][collect][table
 }
 
 TEST_CASE("collect reproduces a hand-made Table 2", "[experiment][collect][tables]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_results_test");
   write_grid(tmp.path);
   const std::string expected =
       "| Agents | Task | 50 · Gen | 50 · Train | 100 · Gen | 100 · Train | 150 · Gen | 150 · "
@@ -703,7 +687,7 @@ std::size_t count(const std::string& text, const std::string& what) {
 
 TEST_CASE("the bar chart has a bar per cell, its height the rate, its whisker the interval",
           "[experiment][chart]") {
-  const temp_dir tmp;
+  const ltldiff::support::temp_dir tmp("ltldiff_results_test");
   write_grid(tmp.path);
   const std::vector<cell_result> cells = collect(tmp.path);
   const std::vector<std::string> methods{"base", "ltldog_r", "ltldiff", "gen", "train"};

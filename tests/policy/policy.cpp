@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -113,6 +114,15 @@ TEST_CASE("training windows: the history before each step, the chunk from it",
       CHECK(w.embeddings(0, col) == (e == 0 ? 0.5f : -2.0f));
     }
   }
+  // Relative joints: the joint targets less the agent's joints (its first 7 entries) at step t.
+  policy::chunk_options rel = c;
+  rel.relative_joints = true;
+  const policy::agent_windows r = policy::make_windows(eps, entries_of, 1, rel, false);
+  for (std::size_t h = 0; h < 3; ++h)
+    for (std::size_t d = 0; d < 8; ++d) {
+      const float q = d < 7 ? numbered_obs(1, 1, 1, d) : 0.0f;  // episode 1, step 1 (column 4)
+      CHECK(r.chunks(Eigen::Index(h * 8 + d), 4) == act(1, std::min<std::size_t>(1 + h, 1), d) - q);
+    }
   CHECK(policy::make_windows(eps, entries_of, 0, c, false).embeddings.rows() == 0);
   CHECK_THROWS_WITH(policy::make_windows(eps, entries_of, 2, c, false),
                     Catch::Contains("cannot give windows for agent 2"));
@@ -160,6 +170,21 @@ TEST_CASE("a policy set survives its safetensors file", "[policy][io]") {
   CHECK(q.task == "lift_barrier");
   CHECK(q.chunk == p.chunk);
   CHECK(q.schedule_steps == 20);
+  // encode and decode are inverse, in either frame, at the decision's joints.
+  for (const bool relative : {false, true}) {
+    policy::policy_set f = random_policies(t, false, 5);
+    f.chunk.relative_joints = relative;
+    std::vector<double> world(f.chunk.chunk_size()), back(8), q0(7);
+    for (std::size_t k = 0; k < world.size(); ++k) world[k] = 0.01 * double(k) - 0.1;
+    for (std::size_t k = 0; k < 7; ++k) q0[k] = 0.2 * double(k);
+    std::vector<float> x(f.chunk.chunk_size());
+    f.encode(1, world.data(), q0.data(), x.data());
+    for (std::size_t h = 0; h < f.chunk.horizon; ++h) {
+      f.decode(1, x.data() + h * 8, q0.data(), back.data());
+      for (std::size_t d = 0; d < 8; ++d) CHECK(back[d] == Approx(world[h * 8 + d]).margin(1e-6));
+    }
+    CHECK(policy::from_safetensors(policy::to_safetensors(f)).chunk.relative_joints == relative);
+  }
   REQUIRE(q.agents.size() == 2);
   CHECK(q.conditioned());
   for (std::size_t i = 0; i < 2; ++i) {
@@ -237,4 +262,49 @@ TEST_CASE("rollouts: same seeds, same episodes; batched like alone", "[policy][r
   CHECK_THROWS_WITH(policy::run_episodes(arm::find_task("pick_meat"), p, nullptr, pick, paper,
                                          seeds, o, [](auto...) {}),
                     Catch::Contains("trained on 'lift_barrier', not on 'pick_meat'"));
+}
+
+TEST_CASE("the shield executes no candidate the monitor finds violating", "[policy][shield]") {
+  // A safety task made for the test: panda-0's TCP must stay above 0.12 m (it starts at 0.17).
+  // Untrained policies with joint targets within ±0.3 rad of the rest pose often cross it.
+  arm::task t = arm::find_task("pick_meat");
+  t.formula = "G(!p1)";
+  t.variants.clear();
+  t.propositions = {
+      {"p1", "TCP low", "panda-0's TCP below 0.12 m",
+       [](const arm::margin_context& c) { return 0.12 - arm::coordinate(c.tcp(0), 2); }}};
+  policy::policy_set p = random_policies(t, false, 3);
+  p.agents[0].action.offset.head<7>() = arm::panda_rest_pose().cast<float>();
+  const policy::task_formulas fs(t);
+  const std::vector<std::size_t> paper{0};
+  std::vector<std::uint64_t> seeds(12);
+  for (std::size_t k = 0; k < seeds.size(); ++k) seeds[k] = 20 + k;
+  policy::rollout_options o;
+  o.max_steps = 60;
+  o.sampling_steps = 4;
+  const auto plain = policy::run_episodes(t, p, nullptr, fs, paper, seeds, o, [](auto...) {});
+  o.shield_candidates = 8;
+  const auto shielded = policy::run_episodes(t, p, nullptr, fs, paper, seeds, o, [](auto...) {});
+  const auto shielded_again =
+      policy::run_episodes(t, p, nullptr, fs, paper, seeds, o, [](auto...) {});
+  // The reference: the executed trace read directly — the TCP's height at every state.
+  const auto stayed_up = [](const policy::episode_result& r) {
+    const std::vector<Eigen::Vector3d>& path = r.episode.tcp_paths[0];
+    return std::all_of(path.begin(), path.end(), [](const auto& x) { return x.z() >= 0.12; });
+  };
+  std::size_t plain_violated = 0, clean = 0;
+  for (std::size_t e = 0; e < seeds.size(); ++e) {
+    plain_violated += !stayed_up(plain[e]);
+    CHECK(plain[e].shield_fallbacks == 0);
+    CHECK(shielded[e].episode.actions == shielded_again[e].episode.actions);
+    // Wherever some candidate kept φ alive, the one executed did: an episode with no fallback
+    // never went below the floor, and its formula holds.
+    if (shielded[e].shield_fallbacks == 0) {
+      ++clean;
+      CHECK(stayed_up(shielded[e]));
+      CHECK(shielded[e].satisfied);
+    }
+  }
+  CHECK(plain_violated >= 8);  // the case is real: unshielded, the floor is crossed (12 of 12)
+  CHECK(clean >= 8);           // 11 of 12 here
 }

@@ -28,6 +28,8 @@ struct gripper_model {
   double finger_speed = 0.2;  // m/s, per finger
   double target_low = -0.01;  // finger target at g = −1
   double target_high = 0.04;  // finger target at g = +1
+  double pad_width = 0.02;    // m, the fingers' width along the TCP's x: what lies between
+                              // them is what they close on
 
   [[nodiscard]] double finger_target(double g) const {
     return target_low + (g + 1) / 2 * (target_high - target_low);

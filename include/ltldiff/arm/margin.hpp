@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -97,40 +98,63 @@ class margin_context {
     return p;
   }
 
+  // Whether object j is carried (it has the hands it needs), and where they put it
+  // (detail::carried_pose, as world::carry does).
+  [[nodiscard]] bool carried(std::size_t j) const {
+    const object_state& o = world_->object(j);
+    return !o.holders.empty() && int(o.holders.size()) >= world_->object_spec_of(j).holders_needed;
+  }
+  [[nodiscard]] detail::carry_geometry carry(std::size_t j) const {
+    std::vector<frame<>> tcps, grips;
+    for (const grasp& g : world_->object(j).holders) {
+      tcps.push_back(world_->arm(g.arm).tcp);
+      grips.push_back(g.object_in_tcp);
+    }
+    return detail::carried_pose(tcps, grips);
+  }
+
   // A point given in the object's frame (its origin by default), moving as world::carry moves
-  // a carried object: its origin is the mean of the origins its holders imply (each holder
-  // moves it by its share, about that holder's implied origin) and its rotation is the first
-  // holder's (only that hand turns the point about the origin). For one holder this is the
+  // a carried object (detail/carry.hpp): x = R (local − c̄) + p̄, so dx = dp̄ − [R (local − c̄)]× Ω
+  // with Ω the object's angular velocity (object_angular). For one holder this is the
   // rigid-body J_v − [x − p_tcp]× J_ω. An object not carried does not depend on the joints.
   [[nodiscard]] tracked_point object_point(
       std::size_t j, const Eigen::Vector3d& local = Eigen::Vector3d::Zero()) const {
     const object_state& o = world_->object(j);
     tracked_point p = fixed(o.pose.apply(local));
-    if (o.holders.empty() || int(o.holders.size()) < world_->object_spec_of(j).holders_needed)
-      return p;
+    if (!carried(j)) return p;
+    const detail::carry_geometry g = carry(j);
     const double share = 1.0 / double(o.holders.size());
-    for (const grasp& g : o.holders) {
-      const Eigen::Vector3d origin = (world_->arm(g.arm).tcp * g.object_in_tcp).translation;
-      detail::agent_columns(p, g.arm) += share * point_jacobian(g.arm, origin);
-    }
-    const std::size_t first = o.holders.front().arm;
-    detail::agent_columns(p, first) -=
-        detail::skew(o.pose.rotation * local) * jacobians_[first].bottomRows<3>();
+    for (const grasp& h : o.holders)
+      detail::agent_columns(p, h.arm) += share * jacobians_[h.arm].topRows<3>();
+    p.jacobian -= detail::skew(o.pose.rotation * (local - g.mean_grasp)) * object_angular(j);
     return p;
   }
 
-  // The angular velocity of agent i's TCP frame, and of object j's frame (its first holder's
-  // while carried, else zero), as 3 × (7 · agents) Jacobians.
+  // The angular velocity of agent i's TCP frame, and of object j's frame, as 3 × (7 · agents)
+  // Jacobians. A carried object turns with its first holder's hand, and about û as the hands'
+  // heights part (the tilt α: dα = (v · dD + (v × D) · ω₀) / (|a| cos α), detail/carry.hpp); an
+  // object not carried does not turn.
   [[nodiscard]] Eigen::Matrix<double, 3, Eigen::Dynamic> tcp_angular(std::size_t i) const {
     tracked_point p = fixed(Eigen::Vector3d::Zero());
     detail::agent_columns(p, i) = jacobians_[i].bottomRows<3>();
     return p.jacobian;
   }
   [[nodiscard]] Eigen::Matrix<double, 3, Eigen::Dynamic> object_angular(std::size_t j) const {
+    if (!carried(j)) return Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, joints());
     const object_state& o = world_->object(j);
-    if (o.holders.empty() || int(o.holders.size()) < world_->object_spec_of(j).holders_needed)
-      return Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, joints());
-    return tcp_angular(o.holders.front().arm);
+    const std::size_t first = o.holders.front().arm;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> omega = tcp_angular(first);
+    const detail::carry_geometry g = carry(j);
+    if (g.tilt_rate != 0) {
+      const std::size_t second = o.holders[1].arm;
+      Eigen::RowVectorXd d_alpha = g.v.cross(g.d).transpose() * omega;
+      d_alpha.middleCols<panda_dof>(panda_dof * Eigen::Index(second)) +=
+          g.v.transpose() * jacobians_[second].topRows<3>();
+      d_alpha.middleCols<panda_dof>(panda_dof * Eigen::Index(first)) -=
+          g.v.transpose() * jacobians_[first].topRows<3>();
+      omega += g.u * (g.tilt_rate * d_alpha);
+    }
+    return omega;
   }
 
   // ∂x/∂q_i of a point x fixed to agent i's TCP frame: J_v − [x − p_tcp]× J_ω.
@@ -283,28 +307,49 @@ namespace detail {
   return p;
 }
 
-// How far grasp g is from slipping (world::carry): against the pose grasp `reference` implies,
-// or against `rest` (the object's pose) when there is no reference. The smaller of
-// slip_distance − the offset and slip_angle − the turn, the angle scaled to metres by
-// slip_distance / slip_angle; the angle's gradient to first order in the angle.
-[[nodiscard]] inline margin slip_margin(const margin_context& c, const grasp& g,
-                                        const grasp* reference, const frame<>& rest) {
+// How far a lone grasp g of a two-handed object waiting for its second hand is from slipping
+// (world::carry): the smaller of slip_distance − the offset of the pose it implies from the
+// object's and slip_angle − the turn, the angle scaled to metres by slip_distance / slip_angle;
+// the angle's gradient to first order in the angle.
+[[nodiscard]] inline margin waiting_slip_margin(const margin_context& c, const grasp& g,
+                                                const frame<>& rest) {
   const world& w = c.state();
   const world_options& opt = w.options();
   const tracked_point here = implied_origin(c, g);
-  const tracked_point there = reference ? implied_origin(c, *reference) : c.fixed(rest.translation);
-  const Eigen::Matrix3d r_here = (w.arm(g.arm).tcp * g.object_in_tcp).rotation;
-  const Eigen::Matrix3d r_there =
-      reference ? (w.arm(reference->arm).tcp * reference->object_in_tcp).rotation : rest.rotation;
-  const Eigen::Vector3d e = rotation_error(r_here, r_there);
+  const Eigen::Vector3d e =
+      rotation_error(Eigen::Matrix3d((w.arm(g.arm).tcp * g.object_in_tcp).rotation), rest.rotation);
   margin turn = c.constant(e.norm());
-  if (turn.value > 0) {
-    Eigen::Matrix<double, 3, Eigen::Dynamic> omega = c.tcp_angular(g.arm);
-    if (reference) omega -= c.tcp_angular(reference->arm);
-    turn.gradient = (e / turn.value).transpose() * omega;
-  }
+  if (turn.value > 0) turn.gradient = (e / turn.value).transpose() * c.tcp_angular(g.arm);
   const double scale = opt.slip_distance / opt.slip_angle;
-  return min(opt.slip_distance - distance(here, there), scale * (opt.slip_angle - turn));
+  return min(opt.slip_distance - distance(here, c.fixed(rest.translation)),
+             scale * (opt.slip_angle - turn));
+}
+
+// How far carried object j is from slipping (world::carry, detail::drift): over its hands, the
+// smallest of slip_distance − 2 · the grip's offset and slip_angle − its turn (scaled as
+// above); the turn's gradient to first order in the angle.
+[[nodiscard]] inline margin carried_slip_margin(const margin_context& c, std::size_t j) {
+  const world& w = c.state();
+  const world_options& opt = w.options();
+  const double scale = opt.slip_distance / opt.slip_angle;
+  const carry_geometry g = c.carry(j);
+  const Eigen::Matrix<double, 3, Eigen::Dynamic> omega = c.object_angular(j);
+  margin m = c.constant(std::numeric_limits<double>::infinity());
+  for (const grasp& h : w.object(j).holders) {
+    const frame<>& tcp = w.arm(h.arm).tcp;
+    const grip_drift d = drift(g, tcp, h.object_in_tcp);
+    const margin offset =
+        distance(c.tcp(h.arm), c.object_point(j, h.object_in_tcp.inverse().translation));
+    // d|e − (e·n) n| = ê⊥ · (de − (e·n) dn), de ≈ (ω_hand − Ω) dq, dn = ω_hand × n.
+    margin turn = c.constant(d.turn.norm());
+    if (turn.value > 0) {
+      const Eigen::Vector3d u = d.turn / turn.value, n = tcp.rotation.col(1);
+      const Eigen::Matrix<double, 3, Eigen::Dynamic> hand = c.tcp_angular(h.arm);
+      turn.gradient = u.transpose() * (hand - omega) - d.pivot * n.cross(u).transpose() * hand;
+    }
+    m = min(m, min(opt.slip_distance - 2 * offset, scale * (opt.slip_angle - turn)));
+  }
+  return m;
 }
 
 }  // namespace detail
@@ -329,15 +374,9 @@ namespace detail {
     if (g.arm != i) continue;
     const margin open = c.constant(2 * opt.release_slack - (opening - g.width));
     // world::carry's slip rule: a waiting two-handed object against each grasp; a carried one
-    // held by several hands, each other hand against the first (which loses it with them).
-    const std::size_t needed = std::size_t(w.object_spec_of(j).holders_needed);
-    if (o.holders.size() < needed) return min(open, detail::slip_margin(c, g, nullptr, o.pose));
-    margin m = open;
-    const grasp& first = o.holders.front();
-    for (const grasp& other : o.holders)
-      if (other.arm != first.arm && (i == first.arm || other.arm == i))
-        m = min(m, detail::slip_margin(c, other, &first, {}));
-    return m;
+    // slips from every hand once one grip drifts too far.
+    if (!c.carried(j)) return min(open, detail::waiting_slip_margin(c, g, o.pose));
+    return min(open, detail::carried_slip_margin(c, j));
   }
   // Both sides move: the TCP with agent i, the object with its holders (another agent may be
   // carrying it). The TCP relative to the object's material point under it, and the closing

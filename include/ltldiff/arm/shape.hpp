@@ -124,6 +124,34 @@ struct shape {
   return false;
 }
 
+// The width a gripper closing along the unit direction `u` (world) meets, its fingers `pad`
+// wide along the unit direction `across` (⊥ u) and centred on the point p: for a box, the
+// extent along u of the part of the box within the pads' slab |across · (x − p)| ≤ pad / 2 (0 if
+// the slab misses the box) — so a long bar turned a little is still about its own thickness
+// between the fingers, not its projected length; for round shapes, their whole width along u.
+[[nodiscard]] inline double closing_width(const shape& s, const frame<>& world,
+                                          const Eigen::Vector3d& p, const Eigen::Vector3d& u,
+                                          const Eigen::Vector3d& across, double pad) {
+  if (s.kind != shape_kind::box) return 2 * half_extent(s, world, u);
+  const Eigen::Vector3d h = s.size / 2, t = world.rotation.transpose() * across;
+  const double centre = t.dot(world.rotation.transpose() * (p - world.translation)), r = pad / 2;
+  if (std::abs(centre) > h.dot(t.cwiseAbs()) + r) return 0;
+  // max d · x over the box within the slab, by LP duality: the least over λ of
+  // Σ h_k |d_k − λ t_k| + λ · centre + |λ| · r, a convex broken line whose minimum lies at a
+  // break (λ = 0 or d_k / t_k).
+  const auto support = [&](const Eigen::Vector3d& d) {
+    const auto dual = [&](double l) {
+      return h.dot((d - l * t).cwiseAbs()) + l * centre + std::abs(l) * r;
+    };
+    double best = dual(0);
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(t[k]) > 1e-12) best = std::min(best, dual(d[k] / t[k]));
+    return best;
+  };
+  const Eigen::Vector3d d = world.rotation.transpose() * u;
+  return support(d) + support(-d);
+}
+
 // The shape's outline in an orthographic view onto the plane spanned by the orthonormal world
 // directions u and v, as a convex polygon in (u, v) coordinates, counter-clockwise: exact for
 // boxes; round outlines are sampled with `round_vertices` points per circle, which lie on the

@@ -20,6 +20,7 @@
 
 #include "ltldiff/arm/arm_model.hpp"
 #include "ltldiff/arm/collision.hpp"
+#include "ltldiff/arm/detail/carry.hpp"
 #include "ltldiff/arm/detail/checks.hpp"
 #include "ltldiff/arm/frame.hpp"
 #include "ltldiff/arm/kinematics.hpp"
@@ -406,11 +407,12 @@ class world {
     return frame<>::rotation_z(std::atan2(x.y(), x.x())).rotation;
   }
 
-  // The width of the shape along arm i's closing axis, if its TCP lies within the shape (grown
-  // by the grasp margin); else a negative number.
+  // The width of the shape between arm i's fingers (closing_width along its closing axis), if
+  // its TCP lies within the shape (grown by the grasp margin); else a negative number.
   double bracketed_width(std::size_t i, std::size_t j, std::size_t& shape_index) const {
     const arm_state& a = arms_[i];
-    const Eigen::Vector3d p = a.tcp.translation, closing = a.tcp.rotation.col(1);
+    const Eigen::Vector3d p = a.tcp.translation, closing = a.tcp.rotation.col(1),
+                          across = a.tcp.rotation.col(0);
     double best = -1, best_distance = std::numeric_limits<double>::infinity();
     const object_spec& o = scene_.objects[j];
     for (std::size_t k = 0; k < o.shapes.size(); ++k) {
@@ -419,7 +421,7 @@ class world {
       const double d = (w.translation - p).norm();
       if (d < best_distance) {
         best_distance = d;
-        best = 2 * half_extent(o.shapes[k], w, closing);
+        best = closing_width(o.shapes[k], w, p, closing, across, model_.gripper.pad_width);
         shape_index = k;
       }
     }
@@ -485,17 +487,23 @@ class world {
           if (apart(implied[k], o.pose)) o.holders.erase(o.holders.begin() + std::ptrdiff_t(k));
         continue;
       }
-      bool consistent = true;
-      for (std::size_t k = 1; k < implied.size(); ++k)
-        consistent = consistent && !apart(implied[k], implied[0]);
-      if (!consistent) {
+      std::vector<frame<>> tcps, grips;
+      for (const grasp& g : o.holders) {
+        tcps.push_back(arms_[g.arm].tcp);
+        grips.push_back(g.object_in_tcp);
+      }
+      const detail::carry_geometry c = detail::carried_pose(tcps, grips);
+      bool held = true;
+      for (std::size_t k = 0; k < tcps.size(); ++k) {
+        const detail::grip_drift d = detail::drift(c, tcps[k], grips[k]);
+        held = held && 2 * d.offset.norm() <= options_.slip_distance &&
+               d.turn.norm() <= options_.slip_angle;
+      }
+      if (!held) {
         o.holders.clear();  // pulled apart: it slips from every hand and falls
         continue;
       }
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (const frame<>& f : implied) mean += f.translation;
-      o.pose.rotation = implied[0].rotation;
-      o.pose.translation = mean / double(implied.size());
+      o.pose = c.pose;
     }
   }
 

@@ -12,6 +12,9 @@ struct train_options {
   std::size_t steps = 2000;
   std::size_t batch = 64;
   double learning_rate = 1e-3;
+  // How the learning rate moves over the steps: held, or a half cosine from learning_rate
+  // down to 0 at the last step (finer final weights for the same number of steps).
+  enum class schedule { constant, cosine } learning_rate_schedule = schedule::constant;
   double weight_decay = 0;    // AdamW's decoupled decay
   double clip_norm = 1.0;     // 0: no clipping
   double ema_decay = 0.999;   // 0: no EMA; otherwise the EMA weights are the result

@@ -36,6 +36,7 @@ struct method_parts {
   arm::generator demos = arm::generator::baseline;
   bool conditioned = false;
   bool guided = false;
+  bool shielded = false;  // the shield picks among candidate chunks (rollout_options)
 };
 
 [[nodiscard]] inline method_parts parts_of(std::string_view method) {
@@ -44,8 +45,8 @@ struct method_parts {
   if (method == "ltldiff") return {arm::generator::ltlf, true, true};
   if (method == "gen") return {arm::generator::ltlf, false, false};
   if (method == "train") return {arm::generator::baseline, true, true};
-  if (method == "shielded")
-    throw error::create("method 'shielded': the shielded closed loop is not built yet");
+  // Beyond the paper: LTLDiff's networks, executed through the shield.
+  if (method == "shielded") return {arm::generator::ltlf, true, true, true};
   throw error::create(detail::unknown_method(method));
 }
 
@@ -65,6 +66,7 @@ struct cell_request {
   policy::guide_training guide;
   policy::rollout_options rollout;
   bool variants = true;  // conditioned methods: also every formula variant, told by its z_φ
+  std::size_t shield_candidates = 16;  // the shielded method's K candidates per decision
 };
 
 namespace detail {
@@ -95,10 +97,11 @@ inline void publish(const std::filesystem::path& file, const nn::safetensors& st
 
 [[nodiscard]] inline std::string policy_settings(const policy::policy_training& p) {
   std::ostringstream s;
-  s << "h" << p.chunk.horizon << "o" << p.chunk.observation_steps << "e" << p.chunk.execute << "T"
-    << p.schedule_steps << "t" << p.time_size << "s" << p.train.steps << "b" << p.train.batch
-    << "lr" << p.train.learning_rate << "wd" << p.train.weight_decay << "c" << p.train.clip_norm
-    << "ema" << p.train.ema_decay << "f" << p.observation_floor << "," << p.action_floor;
+  s << "h" << p.chunk.horizon << "o" << p.chunk.observation_steps << "e" << p.chunk.execute << "r"
+    << p.chunk.relative_joints << "T" << p.schedule_steps << "t" << p.time_size << "s"
+    << p.train.steps << "b" << p.train.batch << "lr" << p.train.learning_rate << "wd"
+    << p.train.weight_decay << "c" << p.train.clip_norm << "ema" << p.train.ema_decay << "f"
+    << p.observation_floor << "," << p.action_floor;
   for (const std::size_t w : p.hidden) s << "w" << w;
   return s.str();
 }
@@ -205,7 +208,9 @@ struct cell_paths {
     const std::vector<std::size_t> which{formula};
     say("evaluating " + std::to_string(q.episodes) + " episodes (" + fs.formulas[formula].variant +
         ")");
-    return policy::run_episodes(t, policies, guide ? &*guide : nullptr, fs, which, seeds, q.rollout,
+    policy::rollout_options o = q.rollout;
+    o.shield_candidates = m.shielded ? q.shield_candidates : 0;
+    return policy::run_episodes(t, policies, guide ? &*guide : nullptr, fs, which, seeds, o,
                                 [](auto...) {});
   };
   const std::vector<policy::episode_result> episodes = evaluate(0);

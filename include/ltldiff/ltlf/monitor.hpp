@@ -56,10 +56,13 @@ class dfa_monitor {
     state_ = dfa_.next(state_, letter);
     return current();
   }
-  [[nodiscard]] verdict current() const noexcept {
-    if (safe_[state_]) return verdict::satisfied;
-    if (!live_[state_]) return verdict::violated;
-    return dfa_.accepting(state_) ? verdict::presumably_satisfied : verdict::presumably_violated;
+  [[nodiscard]] verdict current() const noexcept { return at(state_); }
+  // The verdict of any prefix that leads the automaton to state s (for look-ahead from a state
+  // kept elsewhere, as the shielded rollout does).
+  [[nodiscard]] verdict at(std::size_t s) const noexcept {
+    if (safe_[s]) return verdict::satisfied;
+    if (!live_[s]) return verdict::violated;
+    return dfa_.accepting(s) ? verdict::presumably_satisfied : verdict::presumably_violated;
   }
   void reset() noexcept { state_ = 0; }
   [[nodiscard]] const dfa& automaton() const noexcept { return dfa_; }

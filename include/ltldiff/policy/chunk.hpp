@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <span>
 #include <string>
 
 #include "ltldiff/arm/world.hpp"
@@ -13,10 +14,25 @@
 
 namespace ltldiff::policy {
 
+namespace detail {
+
+template <class T, class Q>
+void shift_joints(std::span<T> chunk, const Q* q, int sign) {
+  constexpr auto n = std::size_t(arm::action_size), dof = std::size_t(arm::panda_dof);
+  for (std::size_t h = 0; h + n <= chunk.size(); h += n)
+    for (std::size_t j = 0; j < dof; ++j) chunk[h + j] += T(sign) * T(q[j]);
+}
+
+}  // namespace detail
+
 struct chunk_options {
   std::size_t horizon = 8;            // actions per chunk
   std::size_t observation_steps = 3;  // states observed: the current one and the ones before
   std::size_t execute = 6;            // actions executed per decision, 1 … horizon
+  // The chunk's joint targets as offsets from the joints at the decision (the gripper command
+  // stays absolute): the policy learns motions, not places, and its error scales with the
+  // chunk's motion rather than with the joints' whole range (docs/policy.md, "Actions").
+  bool relative_joints = false;
 
   // Numbers in one agent's chunk: horizon × arm::action_size, step-major (h · 8 + entry).
   [[nodiscard]] std::size_t chunk_size() const noexcept {
@@ -39,6 +55,17 @@ struct chunk_options {
 
   bool operator==(const chunk_options&) const = default;
 };
+
+// The chunk's frame: world actions (step-major, 8 per step) to the policy's, and back, for a
+// decision taken at joints q (arm::panda_dof numbers).
+template <class T, class Q>
+void to_policy_frame(const chunk_options& c, std::span<T> chunk, const Q* q) {
+  if (c.relative_joints) detail::shift_joints(chunk, q, -1);
+}
+template <class T, class Q>
+void to_world_frame(const chunk_options& c, std::span<T> chunk, const Q* q) {
+  if (c.relative_joints) detail::shift_joints(chunk, q, +1);
+}
 
 // What agent i's policy observes of one state (docs/policy.md, "Observations"): its own
 // world::observation(i), then for every other agent j in order its opening and TCP position

@@ -4,14 +4,17 @@
 // normalisation statistics and the chunk settings, so a set is rebuilt from the file alone.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "ltldiff/arm/world.hpp"
 #include "ltldiff/diffusion/denoiser.hpp"
 #include "ltldiff/diffusion/io.hpp"
 #include "ltldiff/error.hpp"
@@ -41,6 +44,23 @@ struct policy_set {
 
   [[nodiscard]] bool conditioned() const noexcept {
     return !agents.empty() && agents.front().conditioned();
+  }
+  // One step of agent i's normalised chunk (arm::action_size numbers at `step`) as the world
+  // action `out`, for a decision taken at the agent's joints q.
+  void decode(std::size_t i, const float* step, const double* q, double* out) const {
+    Eigen::MatrixXf a = Eigen::Map<const Eigen::VectorXf>(step, arm::action_size);
+    agents[i].action.invert(a);
+    for (int d = 0; d < arm::action_size; ++d) out[d] = double(a(d, 0));
+    to_world_frame(chunk, std::span(out, std::size_t(arm::action_size)), q);
+  }
+  // A chunk of world actions (horizon steps, step-major) as agent i's normalised chunk `out`,
+  // for a decision taken at the agent's joints q.
+  void encode(std::size_t i, const double* actions, const double* q, float* out) const {
+    Eigen::MatrixXf x(Eigen::Index(chunk.chunk_size()), 1);
+    for (Eigen::Index k = 0; k < x.rows(); ++k) x(k, 0) = float(actions[k]);
+    to_policy_frame(chunk, std::span(x.data(), std::size_t(x.size())), q);
+    agents[i].action.apply(x);
+    std::copy(x.data(), x.data() + x.size(), out);
   }
   [[nodiscard]] std::vector<const diffusion::denoiser<float>*> networks() const {
     std::vector<const diffusion::denoiser<float>*> out;
@@ -80,6 +100,7 @@ inline normalizer get_normalizer(const nn::safetensors& st, const std::string& n
   m["policy.horizon"] = std::to_string(p.chunk.horizon);
   m["policy.observation_steps"] = std::to_string(p.chunk.observation_steps);
   m["policy.execute"] = std::to_string(p.chunk.execute);
+  m["policy.relative_joints"] = p.chunk.relative_joints ? "true" : "false";
   m["policy.schedule_steps"] = std::to_string(p.schedule_steps);
   for (std::size_t i = 0; i < p.agents.size(); ++i) {
     const std::string prefix = detail::agent_prefix(i);
@@ -101,6 +122,11 @@ inline normalizer get_normalizer(const nn::safetensors& st, const std::string& n
   p.chunk.horizon = count("policy.horizon");
   p.chunk.observation_steps = count("policy.observation_steps");
   p.chunk.execute = count("policy.execute");
+  const std::string relative = nn::metadata_field(st, "policy.relative_joints", "policy set");
+  if (relative != "true" && relative != "false")
+    throw format_error::create(st.source(), "policy.relative_joints",
+                               "must be true or false, not '" + relative + "'");
+  p.chunk.relative_joints = relative == "true";
   p.schedule_steps = count("policy.schedule_steps");
   try {
     p.chunk.check();

@@ -101,6 +101,9 @@ class chunk_scorer {
     history_.assign(margins.begin(), margins.end());
   }
 
+  // The margins (P per state) of history ‖ the chunk's states of the last score call.
+  [[nodiscard]] std::span<const double> signal() const noexcept { return signal_; }
+
   // ρ of history ‖ the states the normalised joint chunk x leads to from `w` (copied), and
   // ∂ρ/∂x in `grad` if it is not empty. `exact`, if not null, gets the exact prefix robustness.
   double score(const arm::world& w, std::span<const float> x, std::span<float> grad,
@@ -115,12 +118,9 @@ class chunk_scorer {
     Eigen::VectorXd action(Eigen::Index(A * act));
     gradients_.resize(H);
     for (std::size_t h = 0; h < H; ++h) {
-      for (std::size_t i = 0; i < A; ++i) {
-        Eigen::MatrixXf a = Eigen::Map<const Eigen::VectorXf>(
-            x.data() + i * p.chunk.chunk_size() + h * act, Eigen::Index(act));
-        p.agents[i].action.invert(a);
-        action.segment(Eigen::Index(i * act), Eigen::Index(act)) = a.cast<double>();
-      }
+      for (std::size_t i = 0; i < A; ++i)
+        p.decode(i, x.data() + i * p.chunk.chunk_size() + h * act, w.arm(i).q.data(),
+                 action.data() + i * act);
       sim.step(action);
       (void)state_margins(*task_, sim, std::span(signal_).subspan((past + h) * P, P),
                           grad.empty() ? nullptr : &gradients_[h]);
@@ -295,15 +295,13 @@ struct guide_training {
       scorers[f].set_history(history);
       // The window's clean joint chunk: actions s … s + H − 1 (the last repeated), normalised.
       Eigen::VectorXf x0(Eigen::Index(A * n));
+      std::vector<double> chunk(n);
       for (std::size_t i = 0; i < A; ++i) {
-        Eigen::MatrixXf chunk(Eigen::Index(n), 1);
         for (std::size_t h = 0; h < p.chunk.horizon; ++h) {
           const std::size_t r = std::min(s + h, a.steps - 1);
-          for (std::size_t d = 0; d < act; ++d)
-            chunk(Eigen::Index(h * act + d), 0) = float(a.action[(r * A + i) * act + d]);
+          std::copy_n(a.action.data() + (r * A + i) * act, act, chunk.data() + h * act);
         }
-        p.agents[i].action.apply(chunk);
-        x0.segment(Eigen::Index(i * n), Eigen::Index(n)) = chunk;
+        p.encode(i, chunk.data(), w.arm(i).q.data(), x0.data() + i * n);
       }
       Eigen::VectorXf c(Eigen::Index(layout.size()));
       layout.fill(c, entry.embedding, p, w, state);

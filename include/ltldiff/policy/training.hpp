@@ -49,11 +49,11 @@ struct policy_training {
 // One agent's raw training windows: column j is window j (episodes in order, steps in order).
 struct agent_windows {
   Eigen::MatrixXf states;     // O × (every recorded state): for fitting the normaliser
-  Eigen::MatrixXf actions;    // 8 × (every recorded action): likewise
   Eigen::MatrixXf histories;  // S·O × M: states t − S + 1 … t, oldest first (the first repeated
                               // before the episode's start)
   Eigen::MatrixXf chunks;      // 8H × M: actions t … t + H − 1, step-major (the last repeated
-                               // past the episode's end)
+                               // past the episode's end), in the policy's frame (to_policy_frame
+                               // at step t's joints)
   Eigen::MatrixXf embeddings;  // 128 × M, the episode's z_φ; 0 × M unless asked for
 };
 
@@ -82,7 +82,6 @@ struct agent_windows {
   agent_windows w;
   const auto I = [](std::size_t v) { return static_cast<Eigen::Index>(v); };
   w.states.resize(I(O), I(states));
-  w.actions.resize(I(A), I(windows));
   w.histories.resize(I(S * O), I(windows));
   w.chunks.resize(I(H * A), I(windows));
   w.embeddings.resize(with_embedding ? I(ltlf::paper_embedding_dim) : 0, I(windows));
@@ -112,11 +111,13 @@ struct agent_windows {
     }
     for (std::size_t t = 0; t <= e.steps; ++t) w.states.col(I(s++)) = state(t);
     for (std::size_t t = 0; t < e.steps; ++t, ++m) {
-      w.actions.col(I(m)) = action(t);
       for (std::size_t j = 0; j < S; ++j)
         w.histories.col(I(m)).segment(I(j * O), I(O)) = state(t + j >= S - 1 ? t + j - (S - 1) : 0);
       for (std::size_t h = 0; h < H; ++h)
         w.chunks.col(I(m)).segment(I(h * A), I(A)) = action(std::min(t + h, e.steps - 1));
+      // The agent's joints at step t: the first entries of its own observation.
+      to_policy_frame(c, std::span(w.chunks.col(I(m)).data(), H * A),
+                      e.obs.data() + (t * n + agent) * raw);
       if (with_embedding) w.embeddings.col(I(m)) = z;
     }
   }
@@ -145,7 +146,11 @@ struct agent_windows {
   for (std::size_t i = 0; i < m.agents; ++i) {
     agent_windows w = make_windows(episodes, m.episodes, i, o.chunk, o.conditioned);
     normalizer obs = normalizer::moments(w.states, o.observation_floor);
-    normalizer act = normalizer::range(w.actions, o.action_floor);
+    // Each action entry's range over every step of every chunk (8 × H·M, the same numbers).
+    normalizer act = normalizer::range(
+        Eigen::Map<const Eigen::MatrixXf>(w.chunks.data(), Eigen::Index(arm::action_size),
+                                          w.chunks.size() / Eigen::Index(arm::action_size)),
+        o.action_floor);
     obs.apply(w.histories);
     act.apply(w.chunks);
     diffusion::denoiser_config c;

@@ -136,10 +136,7 @@ std::vector<std::string> grid_commands(const experiment_options& o, const std::s
   for (const std::string& t : tasks) (void)arm::find_task(t);
   methods = o.methods ? split_list(*o.methods)
                       : std::vector<std::string>{"base", "ltldog_r", "ltldiff", "gen", "train"};
-  for (const std::string& m : methods) {
-    check_method(m);
-    if (m == "shielded") (void)ex::parts_of(m);
-  }
+  for (const std::string& m : methods) check_method(m);
   demos = split_list(o.demos ? *o.demos : "50,100,150");
   for (const std::string& d : demos) (void)parse_number<std::size_t>(d, "--demos", 1, 100'000);
   if (!o.out) throw usage_error::create("--out DIR is required (the cells' JSON files go there)");

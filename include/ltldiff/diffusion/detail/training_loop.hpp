@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <numbers>
 #include <ostream>
 #include <vector>
 
@@ -28,6 +30,9 @@ class optimiser_state {
   optimiser_state(nn::mlp<Scalar>& net, const train_options& o)
       : net_(&net),
         clip_(Scalar(o.clip_norm)),
+        learning_rate_(o.learning_rate),
+        cosine_(o.learning_rate_schedule == train_options::schedule::cosine),
+        steps_(o.steps),
         average_on_(o.ema_decay > 0),
         opt_(net.parameters().size(), options(o)),
         average_(net.parameters(), Scalar(o.ema_decay)),
@@ -46,6 +51,10 @@ class optimiser_state {
       const Scalar n = grad_.norm();
       if (n > clip_) scale = clip_ / n;
     }
+    if (cosine_ && steps_ > 0)
+      opt_.options().learning_rate =
+          Scalar(learning_rate_ * 0.5 *
+                 (1 + std::cos(std::numbers::pi * double(opt_.steps()) / double(steps_))));
     opt_.step(net_->parameters(), grad_, scale, average_on_ ? &average_ : nullptr);
   }
   // The result of training: the averaged weights, if averaging is on.
@@ -64,6 +73,9 @@ class optimiser_state {
 
   nn::mlp<Scalar>* net_;
   Scalar clip_;
+  double learning_rate_;
+  bool cosine_;
+  std::size_t steps_;
   bool average_on_;
   nn::adam<Scalar> opt_;
   nn::ema<Scalar> average_;
