@@ -178,24 +178,8 @@ TEST_CASE("a two-handed object moves only with both hands", "[arm][world]") {
   CHECK(alone.object(0).ever_held_by == 1);
 }
 
-TEST_CASE("hands that pull a two-handed object apart lose it", "[arm][world]") {
-  object_spec barrier{"barrier", {shape::box(0.04, 0.5, 0.1)}, frame<>::offset(0, 0, 0.05)};
-  barrier.holders_needed = 2;
-  const double pi = std::numbers::pi;
-  world w(scene{{{0, -0.75, pi / 2, panda_rest_pose()}, {0, 0.75, -pi / 2, panda_rest_pose()}},
-                {barrier},
-                {}});
-  const Vector3d end0(0, -0.2, 0.07), end1(0, 0.2, 0.07), up(0, 0, 0.2);
-  drive(w, {reach(w, 0, end0), reach(w, 1, end1)}, {1, 1});
-  drive(w, {reach(w, 0, end0), reach(w, 1, end1)}, {-1, -1}, 20);
-  move_linear(w, {end0 + up, end1 + up}, {-1, -1});
-  REQUIRE(w.object(0).pose.translation.z() > 0.2);
-  move_linear(w, {end0 + up + Vector3d(0, -0.05, 0), end1 + up}, {-1, -1});
-  CHECK(w.object(0).holders.empty());
-  CHECK(w.object(0).pose.translation.z() == Approx(0.05));
-}
-
-TEST_CASE("hands at different heights tilt a two-handed object in their fingers", "[arm][world]") {
+TEST_CASE("hands at different heights tilt a two-handed object; pulled apart, they lose it",
+          "[arm][world]") {
   object_spec barrier{"barrier", {shape::box(0.04, 0.5, 0.1)}, frame<>::offset(0, 0, 0.05)};
   barrier.holders_needed = 2;
   const double pi = std::numbers::pi;
@@ -217,9 +201,10 @@ TEST_CASE("hands at different heights tilt a two-handed object in their fingers"
   CHECK(pose.translation.z() == Approx(0.05 + 0.2 + 0.04).margin(2e-3));
   // The long axis (local y) rises toward panda-1.
   CHECK(pose.rotation.col(1).z() == Approx(0.08 / 0.4).margin(2e-3));
-  // Pulling along the bar still parts the grips.
+  // Pulling along the bar parts the grips: it falls back onto the table.
   move_linear(w, {end0 + up + Vector3d(0, -0.05, 0), end1 + up + Vector3d(0, 0, 0.08)}, {-1, -1});
   CHECK(w.object(0).holders.empty());
+  CHECK(w.object(0).pose.translation.z() == Approx(0.05));
 }
 
 TEST_CASE("held objects do not count as collisions with their holder", "[arm][world]") {
