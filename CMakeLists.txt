@@ -118,6 +118,18 @@ elseif(MSVC)
   target_compile_options(ltldiff_strict INTERFACE /W4 /WX)
 endif()
 
+# The command-line tool and the benchmarks may be compiled for this machine's instruction set
+# (AVX2/AVX-512 where present), as a user's release build of their own program would be: the
+# experiment grid's wall time is training time (docs/performance.md). On in the release preset.
+option(LTLDIFF_NATIVE "Compile the ltldiff tool and the benchmarks with -march=native" OFF)
+add_library(ltldiff_native INTERFACE)
+if(LTLDIFF_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # GCC 12 with -march=native: its own AVX-512 intrinsics (_mm512_undefined_*) trip
+  # -W(maybe-)uninitialized, and Eigen's fixed-size products in the arm code -Warray-bounds.
+  target_compile_options(ltldiff_native INTERFACE -march=native
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-uninitialized -Wno-array-bounds>)
+endif()
+
 # The data folder's absolute path lives in this one small object, so no other test or benchmark
 # source depends on where the tree was cloned: with CCACHE_BASEDIR set (.ci/run does), ccache
 # reuses their objects in any clone.

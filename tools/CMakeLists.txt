@@ -9,7 +9,7 @@ add_executable(ltldiff_cli ltldiff/main.cpp ltldiff/args.cpp
   ltldiff/commands/experiment.cpp)
 set_target_properties(ltldiff_cli PROPERTIES OUTPUT_NAME ltldiff)
 target_link_libraries(ltldiff_cli PRIVATE ltldiff::ltlf ltldiff::spec ltldiff::nn ltldiff::arm
-                      ltldiff::experiment ltldiff_strict)
+                      ltldiff::experiment ltldiff_strict ltldiff_native)
 target_include_directories(ltldiff_cli PRIVATE common)
 target_compile_definitions(ltldiff_cli PRIVATE LTLDIFF_VERSION="${PROJECT_VERSION}")
 if(TARGET ltldiff::http)

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <random>
+#include <sstream>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -121,6 +122,28 @@ TEST_CASE("the chunk score's gradient is its derivative within the velocity limi
     for (std::size_t i = 0; i < A; ++i)  // the gripper commands get none
       for (std::size_t hh = 0; hh < p.chunk.horizon; ++hh) CHECK(grad[i * n + hh * 8 + 7] == 0.0f);
   }
+}
+
+TEST_CASE("agents' policies trained on two threads are those trained on one",
+          "[policy][training]") {
+  const arm::task& t = arm::find_task("lift_barrier");
+  const scratch_dataset d(t, 2, arm::generator::baseline);
+  policy::policy_training o;
+  o.hidden = {32};
+  o.train.steps = 20;
+  o.train.batch = 16;
+  std::ostringstream one_log, two_log;
+  const policy::policy_set one = policy::train_policies(d.dir, o, 4, &one_log, 1);
+  const policy::policy_set two = policy::train_policies(d.dir, o, 4, &two_log, 2);
+  REQUIRE(two.agents.size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(two.agents[i].network.network().mlp().parameters() ==
+          one.agents[i].network.network().mlp().parameters());
+    CHECK(two.agents[i].observation.offset == one.agents[i].observation.offset);
+  }
+  CHECK(one.agents[0].network.network().mlp().parameters() !=
+        one.agents[1].network.network().mlp().parameters());
+  CHECK(two_log.str() == one_log.str());  // each agent's lines, in agent order
 }
 
 TEST_CASE("the guidance pool: every window's chunk noised, scored, conditioned",

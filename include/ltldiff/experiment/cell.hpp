@@ -61,7 +61,8 @@ struct cell_request {
   std::uint64_t seed = 0;  // demonstrations (arm::demo_seed) and network initialisation
   std::size_t episodes = 100;
   std::filesystem::path cache = "ltldiff-cache";
-  unsigned jobs = 1;  // demonstration generator threads (the results do not depend on it)
+  unsigned jobs = 1;  // threads generating demonstrations and training the agents' policies
+                      // (the results do not depend on it)
   policy::policy_training policy;
   policy::guide_training guide;
   policy::rollout_options rollout;
@@ -182,7 +183,7 @@ struct cell_paths {
     say("training the policies");
     policy::policy_training o = q.policy;
     o.conditioned = m.conditioned;
-    policies = policy::train_policies(paths.dataset, o, q.seed, log);
+    policies = policy::train_policies(paths.dataset, o, q.seed, log, q.jobs);
     detail::publish(paths.policies, policy::to_safetensors(policies));
     r.networks_trained += t.agents;
   }

@@ -6,12 +6,17 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <random>
+#include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <Eigen/Core>
@@ -126,10 +131,11 @@ struct agent_windows {
 
 // Trains the policies of every agent of the dataset in `dir`. `log`, if given, gets a line per
 // agent and the trainer's progress lines. Agent i's weights come from an engine seeded with
-// (seed, i) alone.
+// (seed, i) alone, so `jobs` agents trained at a time on their own threads give the same bits;
+// with several jobs each agent's progress lines are printed when it is done.
 [[nodiscard]] inline policy_set train_policies(const std::filesystem::path& dir,
                                                const policy_training& o, std::uint64_t seed,
-                                               std::ostream* log = nullptr) {
+                                               std::ostream* log = nullptr, unsigned jobs = 1) {
   o.chunk.check();
   const arm::dataset_manifest m = arm::read_manifest(dir);
   if (m.episodes.empty())
@@ -137,13 +143,9 @@ struct agent_windows {
   std::vector<arm::demo_arrays> episodes;
   for (std::size_t k = 0; k < m.episodes.size(); ++k)
     episodes.push_back(arm::read_episode(dir, m, k));
-  policy_set p;
-  p.task = m.task;
-  p.chunk = o.chunk;
-  p.schedule_steps = o.schedule_steps;
   const diffusion::noise_schedule schedule =
       diffusion::noise_schedule::squared_cosine(o.schedule_steps);
-  for (std::size_t i = 0; i < m.agents; ++i) {
+  const auto train_agent = [&](std::size_t i, std::ostream* progress) {
     agent_windows w = make_windows(episodes, m.episodes, i, o.chunk, o.conditioned);
     normalizer obs = normalizer::moments(w.states, o.observation_floor);
     // Each action entry's range over every step of every chunk (8 × H·M, the same numbers).
@@ -170,17 +172,44 @@ struct agent_windows {
     } else {
       data.conditions = std::move(w.histories);
     }
-    if (log != nullptr)
-      *log << "training " << arm::world::agent_name(i) << "'s policy on "
-           << data.trajectories.cols() << " windows of " << m.episodes.size() << " episodes\n"
-           << std::flush;
+    if (progress != nullptr)
+      *progress << "training " << arm::world::agent_name(i) << "'s policy on "
+                << data.trajectories.cols() << " windows of " << m.episodes.size() << " episodes\n"
+                << std::flush;
     diffusion::train_options t = o.train;
-    if (log == nullptr)
+    if (progress == nullptr)
       t.log = nullptr;
     else if (t.log == nullptr)
-      t.log = log;
+      t.log = progress;
     (void)diffusion::train(net, schedule, data, t, engine);
-    p.agents.push_back({std::move(net), std::move(obs), std::move(act)});
+    return agent_policy{std::move(net), std::move(obs), std::move(act)};
+  };
+  policy_set p;
+  p.task = m.task;
+  p.chunk = o.chunk;
+  p.schedule_steps = o.schedule_steps;
+  if (jobs <= 1 || m.agents == 1) {
+    for (std::size_t i = 0; i < m.agents; ++i) p.agents.push_back(train_agent(i, log));
+    return p;
+  }
+  std::vector<std::optional<agent_policy>> trained(m.agents);
+  std::vector<std::ostringstream> progress(m.agents);
+  std::vector<std::exception_ptr> errors(m.agents);
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i; (i = next++) < m.agents;) try {
+        trained[i].emplace(train_agent(i, log != nullptr ? &progress[i] : nullptr));
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned j = 0; j < std::min<std::size_t>(jobs, m.agents); ++j) threads.emplace_back(work);
+  for (std::thread& th : threads) th.join();
+  for (std::size_t i = 0; i < m.agents; ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    if (log != nullptr) *log << progress[i].str() << std::flush;
+    p.agents.push_back(std::move(*trained[i]));
   }
   return p;
 }

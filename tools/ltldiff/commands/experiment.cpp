@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -159,14 +160,19 @@ std::vector<std::string> grid_commands(const experiment_options& o, const std::s
   return lines;
 }
 
-int run_grid(const experiment_options& o, const std::string& self) {
+// Printed command lines name `ltldiff` (installed on every machine of a cluster); cells run here
+// use this very executable, wherever it was built.
+int run_grid(const experiment_options& o) {
   o.only("grid", {"--tasks", "--demos", "--methods", "--seed", "--episodes", "--cache", "--out",
                   "--steps", "--guide-steps", "--jobs", "--print-commands"});
-  const std::vector<std::string> lines = grid_commands(o, self);
   if (o.print_commands) {
-    for (const std::string& l : lines) std::cout << l << '\n';
+    for (const std::string& l : grid_commands(o, "ltldiff")) std::cout << l << '\n';
     return 0;
   }
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::vector<std::string> lines =
+      grid_commands(o, ec ? "ltldiff" : "'" + self.string() + "'");
   const unsigned jobs = o.jobs ? parse_number<unsigned>(*o.jobs, "--jobs", 1, 1024) : 1;
   std::filesystem::create_directories(*o.out);
   // Local runs: `jobs` cells at a time, each its own process (a training uses one core).
@@ -295,7 +301,7 @@ int run(args& a) {
   }
   if (p.empty()) throw usage_error::create("a sub-command is required (cell, grid or collect)");
   if (p[0] == "cell" && p.size() == 1) return run_cell(o, command_line);
-  if (p[0] == "grid" && p.size() == 1) return run_grid(o, "ltldiff");
+  if (p[0] == "grid" && p.size() == 1) return run_grid(o);
   if (p[0] == "collect") return run_collect(o, p);
   throw usage_error::create("unknown sub-command '" + p[0] + "' (cell, grid or collect)");
 }
