@@ -379,6 +379,10 @@ expect_match experiment-grid 0 '^ltldiff experiment cell --task lift_barrier --d
   "$bin" experiment grid --tasks pick_meat,lift_barrier --demos 50 --methods base,ltldog_r \
   --episodes 7 --out "$tmp/grid" --print-commands
 expect experiment-collect-empty 2 '' "cannot" -- "$bin" experiment collect "$tmp/no-such-folder"
+expect experiment-quick-task 2 '' "no task 'lift_barier'" -- \
+  "$bin" experiment --quick --task lift_barier --out "$tmp/quick"
+expect experiment-quick-option 2 '' "--demos is not an option of 'experiment --quick'" -- \
+  "$bin" experiment --quick --demos 5 --out "$tmp/quick"
 
 if ((failures)); then
   echo "$failures CLI check(s) failed"

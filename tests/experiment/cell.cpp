@@ -47,3 +47,26 @@ TEST_CASE("a Pick Meat cell: Base policies from 50 demonstrations succeed on new
   }
   std::filesystem::remove_all(cache);
 }
+
+TEST_CASE("cells share the cache entries their methods have in common", "[experiment][cell]") {
+  experiment::cell_request q;
+  q.task = "lift_barrier";
+  const auto paths = [&](const char* m) {
+    return experiment::cell_paths(q, experiment::parts_of(m));
+  };
+  const experiment::cell_paths base = paths("base"), ltldog_r = paths("ltldog_r"),
+                               ltldiff = paths("ltldiff"), shielded = paths("shielded"),
+                               no_dfa = paths("no_dfa_state"), train = paths("train");
+  CHECK(ltldog_r.policies == base.policies);
+  CHECK(ltldog_r.dataset == train.dataset);
+  CHECK(train.policies != base.policies);  // conditioned on z_φ
+  CHECK(ltldiff.dataset != base.dataset);  // the LTLf-guided generator
+  CHECK(shielded.policies == ltldiff.policies);
+  CHECK(shielded.guide == ltldiff.guide);
+  // The ablation shares LTLDiff's policies; its g_φ, trained without the DFA state, is its own.
+  CHECK(no_dfa.policies == ltldiff.policies);
+  CHECK(no_dfa.guide != ltldiff.guide);
+  CHECK_FALSE(
+      experiment::guide_settings_of(q, experiment::parts_of("no_dfa_state")).guidance.dfa_state);
+  CHECK(experiment::guide_settings_of(q, experiment::parts_of("ltldiff")).guidance.dfa_state);
+}

@@ -12,6 +12,7 @@
 #include <iterator>
 #include <map>
 #include <random>
+#include <set>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -143,7 +144,8 @@ TEST_CASE("wilson_interval is exact at its edges and refuses impossible counts",
 }
 
 TEST_CASE("method_title names each method and refuses other keys", "[experiment][method]") {
-  static_assert(method_index("base") == 0 && method_index("shielded") == 5);
+  static_assert(method_index("base") == 0 && method_index("shielded") == 5 &&
+                method_index("no_dfa_state") == 6);
   static_assert(!is_method("ltlr"));
   CHECK(method_title("base") == "Base");
   CHECK(method_title("ltldog_r") == "LTLDoG-R");
@@ -151,10 +153,11 @@ TEST_CASE("method_title names each method and refuses other keys", "[experiment]
   CHECK(method_title("gen") == "Gen");
   CHECK(method_title("train") == "Train");
   CHECK(method_title("shielded") == "Shielded");
+  CHECK(method_title("no_dfa_state") == "No DFA state");
   CHECK_THROWS_AS(method_title("ltlr"), ltldiff::error);
   CHECK_THROWS_WITH(method_title("ltlr"),
                     "ltldiff::experiment::method_title: unknown method 'ltlr' (methods: base, "
-                    "ltldog_r, ltldiff, gen, train, shielded)");
+                    "ltldog_r, ltldiff, gen, train, shielded, no_dfa_state)");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -286,7 +289,7 @@ TEST_CASE("the cell reader names the file and the field it refuses", "[experimen
                     "cells/a.json: ci95[1]: expected a number, found null");
   CHECK_THROWS_WITH(parse_edited([](auto& j) { j["method"] = "ltlr"; }),
                     "cells/a.json: method: unknown method 'ltlr' (methods: base, ltldog_r, "
-                    "ltldiff, gen, train, shielded)");
+                    "ltldiff, gen, train, shielded, no_dfa_state)");
   CHECK_THROWS_WITH(parse_edited([](auto& j) { j["title"] = ""; }), "cells/a.json: title: empty");
   CHECK_THROWS_WITH(parse_edited([](auto& j) { j["mean_steps"] = -1; }),
                     "cells/a.json: mean_steps: must be finite and ≥ 0");
@@ -566,6 +569,18 @@ TEST_CASE("Table 1 without cells is the paper's, and has no Shielded column",
   CHECK(table.find("over each cell's episodes:") != std::string::npos);
 }
 
+TEST_CASE("Table 2 grows a No DFA state column when such a cell is given", "[experiment][tables]") {
+  CHECK(table2_markdown({}).find("No DFA state") == std::string::npos);
+  const std::vector<cell_result> cells{make_cell("lift_barrier", "no_dfa_state", 100, 3, 20),
+                                       make_cell("lift_barrier", "train", 100, 9, 20)};
+  const std::string table = table2_markdown(cells);
+  CHECK(table.find("| 100 · Gen | 100 · Train | 100 · No DFA state |") != std::string::npos);
+  // Ours only, after Train: 9/20 = 45 %, 3/20 = 15 % (no paper figure).
+  CHECK(table.find("| Lift Barrier | – (60) | – (75) | – | – (70) | 45 (85) | 15 |") !=
+        std::string::npos);
+  CHECK(table.find("No DFA state, LTLDiff with g_φ not told the DFA state") != std::string::npos);
+}
+
 TEST_CASE("the tables refuse two cells with one key", "[experiment][tables]") {
   const std::vector<cell_result> cells{make_cell("pick_meat", "base", 50, 1, 2),
                                        make_cell("pick_meat", "base", 50, 2, 2)};
@@ -781,6 +796,22 @@ TEST_CASE("the bar chart's titles and legend say what is drawn", "[experiment][c
   CHECK(count(svg, "<rect class=\"bar\"") == 1);
 }
 
+TEST_CASE("the bar chart draws every method, each in its own colour", "[experiment][chart]") {
+  std::vector<cell_result> cells;
+  std::vector<std::string> methods;
+  for (const std::string_view m : method_keys) {
+    methods.emplace_back(m);
+    cells.push_back(make_cell("lift_barrier", std::string(m), 50, 1, 20));
+  }
+  const std::string svg = bar_chart_svg(cells, 2, {50}, methods);
+  CHECK(count(svg, "<rect class=\"bar\"") == method_keys.size());
+  std::set<std::string> colours(ltldiff::experiment::detail::method_palette.begin(),
+                                ltldiff::experiment::detail::method_palette.end());
+  CHECK(colours.size() == method_keys.size());
+  for (const std::string& c : colours) CHECK(svg.find(c) != std::string::npos);
+  CHECK(svg.find(">No DFA state</text>") != std::string::npos);
+}
+
 TEST_CASE("the bar chart refuses what it cannot draw", "[experiment][chart]") {
   const std::string where = "ltldiff::experiment::bar_chart_svg: ";
   CHECK_THROWS_WITH(bar_chart_svg({}, 5), where + "no task of the paper has 5 agents");
@@ -789,7 +820,7 @@ TEST_CASE("the bar chart refuses what it cannot draw", "[experiment][chart]") {
   CHECK_THROWS_WITH(bar_chart_svg({}, 1, {50}, {"ltlr"}),
                     where +
                         "unknown method 'ltlr' (methods: base, ltldog_r, ltldiff, gen, train, "
-                        "shielded)");
+                        "shielded, no_dfa_state)");
   CHECK_THROWS_WITH(bar_chart_svg({}, 1, {50}, {"base", "base"}),
                     where + "method 'base' appears twice");
   CHECK_THROWS_WITH(bar_chart_svg({}, 1, {50, 50}), where + "demonstration count 50 appears twice");

@@ -37,6 +37,7 @@ struct method_parts {
   bool conditioned = false;
   bool guided = false;
   bool shielded = false;  // the shield picks among candidate chunks (rollout_options)
+  bool dfa_state = true;  // g_φ is told the DFA state after the history (if the request says so)
 };
 
 [[nodiscard]] inline method_parts parts_of(std::string_view method) {
@@ -47,6 +48,8 @@ struct method_parts {
   if (method == "train") return {arm::generator::baseline, true, true};
   // Beyond the paper: LTLDiff's networks, executed through the shield.
   if (method == "shielded") return {arm::generator::ltlf, true, true, true};
+  // The ablation of g_φ's DFA-state input: LTLDiff's policies, g_φ trained without it.
+  if (method == "no_dfa_state") return {arm::generator::ltlf, true, true, false, false};
   throw error::create(detail::unknown_method(method));
 }
 
@@ -119,6 +122,14 @@ inline void publish(const std::filesystem::path& file, const nn::safetensors& st
 
 }  // namespace detail
 
+// The settings g_φ is trained with for a method.
+[[nodiscard]] inline policy::guide_training guide_settings_of(const cell_request& q,
+                                                              const method_parts& m) {
+  policy::guide_training g = q.guide;
+  g.guidance.dfa_state = g.guidance.dfa_state && m.dfa_state;
+  return g;
+}
+
 // The cache's paths for a request's parts (docs/results.md, "Cache").
 struct cell_paths {
   std::filesystem::path dataset, policies, guide;
@@ -130,15 +141,17 @@ struct cell_paths {
     const std::string pol = data + (m.conditioned ? "-conditioned-" : "-unconditioned-") +
                             detail::fingerprint(detail::policy_settings(q.policy));
     policies = q.cache / "networks" / (pol + ".safetensors");
-    guide =
-        q.cache / "networks" /
-        (pol + "-guide-" + detail::fingerprint(detail::guide_settings(q.guide)) + ".safetensors");
+    guide = q.cache / "networks" /
+            (pol + "-guide-" +
+             detail::fingerprint(detail::guide_settings(guide_settings_of(q, m))) + ".safetensors");
   }
 };
 
 // Runs the cell. `log`, if given, gets progress lines. `command` is recorded in the result.
+// `episodes`, if given, gets the evaluation episodes of the paper's formula (in seed order).
 [[nodiscard]] inline cell_result run_cell(const cell_request& q, std::ostream* log = nullptr,
-                                          const std::string& command = "") {
+                                          const std::string& command = "",
+                                          std::vector<policy::episode_result>* episodes = nullptr) {
   const auto start = std::chrono::steady_clock::now();
   const arm::task& t = arm::find_task(q.task);
   const method_parts m = parts_of(q.method);
@@ -193,7 +206,7 @@ struct cell_paths {
       guide = policy::guide_from_safetensors(nn::read_safetensors(paths.guide));
     } else {
       say("training g_phi");
-      guide = policy::train_guide(t, policies, paths.dataset, q.guide, q.seed, log);
+      guide = policy::train_guide(t, policies, paths.dataset, guide_settings_of(q, m), q.seed, log);
       detail::publish(paths.guide, policy::to_safetensors(*guide));
       ++r.networks_trained;
     }
@@ -214,11 +227,11 @@ struct cell_paths {
     return policy::run_episodes(t, policies, guide ? &*guide : nullptr, fs, which, seeds, o,
                                 [](auto...) {});
   };
-  const std::vector<policy::episode_result> episodes = evaluate(0);
-  r.episodes = episodes.size();
+  std::vector<policy::episode_result> paper = evaluate(0);
+  r.episodes = paper.size();
   std::vector<std::size_t> never(t.propositions.size(), 0);
   double steps = 0;
-  for (const policy::episode_result& e : episodes) {
+  for (const policy::episode_result& e : paper) {
     r.successes += e.success;
     r.satisfied += e.satisfied;
     r.collision_episodes += e.collision_steps > 0;
@@ -247,6 +260,7 @@ struct cell_paths {
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   say("success " + std::to_string(r.successes) + "/" + std::to_string(r.episodes) + ", satisfied " +
       std::to_string(r.satisfied) + ", " + std::to_string(r.wall_s) + " s");
+  if (episodes != nullptr) *episodes = std::move(paper);
   return r;
 }
 

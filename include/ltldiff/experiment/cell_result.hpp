@@ -28,12 +28,12 @@
 namespace ltldiff::experiment {
 
 // The grid's methods by key, in the order the tables list them: the paper's Table 1 (base,
-// ltldog_r, ltldiff), its Table 2 ablations (gen, train), and the shielded closed loop, which is
-// not one of the paper's.
-inline constexpr std::array<std::string_view, 6> method_keys{"base", "ltldog_r", "ltldiff",
-                                                             "gen",  "train",    "shielded"};
-inline constexpr std::array<std::string_view, 6> method_titles{"Base", "LTLDoG-R", "LTLDiff",
-                                                               "Gen",  "Train",    "Shielded"};
+// ltldog_r, ltldiff), its Table 2 ablations (gen, train), and two that are not the paper's: the
+// shielded closed loop, and LTLDiff with g_φ not told the DFA state (the ablation of that input).
+inline constexpr std::array<std::string_view, 7> method_keys{
+    "base", "ltldog_r", "ltldiff", "gen", "train", "shielded", "no_dfa_state"};
+inline constexpr std::array<std::string_view, 7> method_titles{
+    "Base", "LTLDoG-R", "LTLDiff", "Gen", "Train", "Shielded", "No DFA state"};
 
 // The position of `key` in method_keys, or method_keys.size() if it is none of them.
 [[nodiscard]] constexpr std::size_t method_index(std::string_view key) noexcept {
@@ -47,7 +47,7 @@ inline constexpr std::array<std::string_view, 6> method_titles{"Base", "LTLDoG-R
 
 namespace detail {
 
-// "unknown method 'x' (methods: base, ltldog_r, ltldiff, gen, train, shielded)"
+// "unknown method 'x' (methods: base, ltldog_r, ltldiff, gen, train, shielded, no_dfa_state)"
 [[nodiscard]] inline std::string unknown_method(std::string_view key) {
   std::string m = "unknown method '" + std::string(key) + "' (methods: ";
   for (std::size_t k = 0; k < method_keys.size(); ++k)

@@ -24,8 +24,9 @@ namespace detail {
 
 // Method colours in method_keys' order: grey for the unguided baseline, then a palette that
 // stays apart under the common colour-vision deficiencies.
-inline constexpr std::array<const char*, 6> method_palette{"#9e9e9e", "#1f77b4", "#d62728",
-                                                           "#2ca02c", "#9467bd", "#ff7f0e"};
+inline constexpr std::array<const char*, method_keys.size()> method_palette{
+    "#9e9e9e", "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+static_assert(method_palette.back() != nullptr, "a colour for every method key");
 
 // Geometry in px.
 inline constexpr double chart_width_min = 480;

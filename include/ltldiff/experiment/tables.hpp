@@ -144,6 +144,10 @@ namespace detail {
   if (partial_average) out += "; † marks an average over fewer tasks than the group has";
   if (std::find(methods.begin(), methods.end(), "shielded") != methods.end())
     out += "; Shielded, the shielded closed loop, is not one of the paper's methods";
+  if (std::find(methods.begin(), methods.end(), "no_dfa_state") != methods.end())
+    out +=
+        "; No DFA state, LTLDiff with g_φ not told the DFA state after the history, is not "
+        "one of the paper's ablations";
   out += ".\n";
   return out;
 }
@@ -165,8 +169,12 @@ namespace detail {
 }
 
 // The paper's Table 2 (the Gen and Train ablations) with our numbers, laid out as Table 1.
+// If any cell is of the no_dfa_state ablation, its column follows Train (ours only).
 [[nodiscard]] inline std::string table2_markdown(std::span<const cell_result> cells) {
-  const std::vector<std::string_view> methods(table2_methods.begin(), table2_methods.end());
+  std::vector<std::string_view> methods(table2_methods.begin(), table2_methods.end());
+  if (std::any_of(cells.begin(), cells.end(),
+                  [](const cell_result& c) { return c.method == "no_dfa_state"; }))
+    methods.push_back("no_dfa_state");
   return detail::paper_table(cells, methods, "ltldiff::experiment::table2_markdown");
 }
 

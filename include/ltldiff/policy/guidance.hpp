@@ -42,7 +42,7 @@ namespace ltldiff::policy {
 struct guidance_options {
   double temperature = 0.01;  // smooth robustness τ (the margins are in metres and radians)
   double bottom = -1;         // ⊥: below any margin of the tasks
-  bool dfa_state = true;      // give g_φ the DFA state after the history (docs: it helps)
+  bool dfa_state = true;      // give g_φ the DFA state after the history (docs/policy.md)
 };
 
 // A task's formulas compiled once (DFA, embedding), the paper's first: what the episodes of a

@@ -38,45 +38,63 @@ struct experiment_options {
       guide_steps, jobs;
   bool print_commands = false, quiet = false, quick = false;
 
-  explicit experiment_options(args& a)
-      : task(a.option("--task")),
-        tasks(a.option("--tasks")),
-        demos(a.option("--demos")),
-        method(a.option("--method")),
-        methods(a.option("--methods")),
-        seed(a.option("--seed")),
-        episodes(a.option("--episodes")),
-        cache(a.option("--cache")),
-        out(a.option("--out")),
-        steps(a.option("--steps")),
-        guide_steps(a.option("--guide-steps")),
-        jobs(a.option("--jobs")),
-        print_commands(a.flag("--print-commands")),
-        quiet(a.flag("--quiet")),
-        quick(a.flag("--quick")) {}
-
+  explicit experiment_options(args& a);
   // usage_error for an option given that `sub` does not read.
-  void only(std::string_view sub, std::initializer_list<std::string_view> allowed) const {
-    const std::pair<std::string_view, bool> given[] = {{"--task", bool(task)},
-                                                       {"--tasks", bool(tasks)},
-                                                       {"--demos", bool(demos)},
-                                                       {"--method", bool(method)},
-                                                       {"--methods", bool(methods)},
-                                                       {"--seed", bool(seed)},
-                                                       {"--episodes", bool(episodes)},
-                                                       {"--cache", bool(cache)},
-                                                       {"--out", bool(out)},
-                                                       {"--steps", bool(steps)},
-                                                       {"--guide-steps", bool(guide_steps)},
-                                                       {"--jobs", bool(jobs)},
-                                                       {"--print-commands", print_commands},
-                                                       {"--quiet", quiet}};
-    for (const auto& [name, on] : given)
-      if (on && std::find(allowed.begin(), allowed.end(), name) == allowed.end())
-        throw usage_error::create(std::string(name) + " is not an option of 'experiment " +
-                                  std::string(sub) + "'");
-  }
+  void only(std::string_view sub, std::initializer_list<std::string_view> allowed) const;
 };
+
+// Every option once. A selection picks cells, a setting changes what a cell computes (the grid
+// hands it to each cell); both are recorded in a cell's command line. A place says where files
+// go or how many processes run, and is not recorded.
+enum class option_role { selection, setting, place };
+struct value_option {
+  std::string_view name;
+  std::optional<std::string> experiment_options::*field;
+  option_role role;
+};
+constexpr value_option value_options[] = {
+    {"--task", &experiment_options::task, option_role::selection},
+    {"--tasks", &experiment_options::tasks, option_role::selection},
+    {"--demos", &experiment_options::demos, option_role::selection},
+    {"--method", &experiment_options::method, option_role::selection},
+    {"--methods", &experiment_options::methods, option_role::selection},
+    {"--seed", &experiment_options::seed, option_role::setting},
+    {"--episodes", &experiment_options::episodes, option_role::setting},
+    {"--steps", &experiment_options::steps, option_role::setting},
+    {"--guide-steps", &experiment_options::guide_steps, option_role::setting},
+    {"--cache", &experiment_options::cache, option_role::place},
+    {"--out", &experiment_options::out, option_role::place},
+    {"--jobs", &experiment_options::jobs, option_role::place}};
+constexpr std::pair<std::string_view, bool experiment_options::*> flag_options[] = {
+    {"--print-commands", &experiment_options::print_commands},
+    {"--quiet", &experiment_options::quiet},
+    {"--quick", &experiment_options::quick}};
+
+experiment_options::experiment_options(args& a) {
+  for (const value_option& v : value_options) this->*v.field = a.option(v.name);
+  for (const auto& [name, field] : flag_options) this->*field = a.flag(name);
+}
+
+void experiment_options::only(std::string_view sub,
+                              std::initializer_list<std::string_view> allowed) const {
+  const auto check = [&](std::string_view name, bool given) {
+    if (given && std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+      throw usage_error::create(std::string(name) + " is not an option of 'experiment " +
+                                std::string(sub) + "'");
+  };
+  for (const value_option& v : value_options) check(v.name, bool(this->*v.field));
+  for (const auto& [name, field] : flag_options)
+    if (name != "--quick") check(name, this->*field);
+}
+
+// " --name value" for each given option of the roles asked for, in the table's order.
+std::string options_text(const experiment_options& o, std::initializer_list<option_role> roles) {
+  std::string text;
+  for (const value_option& v : value_options)
+    if (std::find(roles.begin(), roles.end(), v.role) != roles.end() && o.*v.field)
+      text.append(" ").append(v.name).append(" ").append(*(o.*v.field));
+  return text;
+}
 
 std::string fixed(double v, const char* format) {
   char buffer[48];
@@ -107,7 +125,8 @@ int run_cell(const experiment_options& o, const std::string& command_line) {
                   "--steps", "--guide-steps", "--jobs", "--quiet"});
   if (!o.task) throw usage_error::create("--task NAME is required (ltldiff task list)");
   if (!o.method)
-    throw usage_error::create("--method M is required (base, ltldog_r, ltldiff, gen, train)");
+    throw usage_error::create(
+        "--method M is required (base, ltldog_r, ltldiff, gen, train, shielded, no_dfa_state)");
   if (!o.demos) throw usage_error::create("--demos N is required");
   if (!o.out) throw usage_error::create("--out FILE.json is required");
   check_method(*o.method);
@@ -147,12 +166,8 @@ std::vector<std::string> grid_commands(const experiment_options& o, const std::s
     for (const std::string& d : demos)
       for (const std::string& m : methods) {
         std::string line = self + " experiment cell --task " + t + " --demos " + d + " --method " +
-                           m + " --cache " + cache + " --quiet --jobs 1";
-        for (const auto& [flag, value] : {std::pair{"--seed", o.seed},
-                                          {"--episodes", o.episodes},
-                                          {"--steps", o.steps},
-                                          {"--guide-steps", o.guide_steps}})
-          if (value) line += std::string(" ") + flag + " " + *value;
+                           m + " --cache " + cache + " --quiet --jobs 1" +
+                           options_text(o, {option_role::setting});
         line += " --out " +
                 (std::filesystem::path(*o.out) / (t + "-" + m + "-" + d + ".json")).string();
         lines.push_back(std::move(line));
@@ -216,58 +231,56 @@ int run_collect(const experiment_options& o, const std::vector<std::string>& p) 
   if (o.out) {
     ltldiff::detail::write_file(*o.out, text, "tables file");
     const std::filesystem::path base = std::filesystem::path(*o.out).replace_extension();
+    // The grid's five methods, and the two beyond the paper where a cell has them.
+    std::vector<std::string> methods{"base", "ltldog_r", "ltldiff", "gen", "train"};
+    for (const char* extra : {"shielded", "no_dfa_state"})
+      if (std::any_of(cells.begin(), cells.end(),
+                      [&](const ex::cell_result& c) { return c.method == extra; }))
+        methods.emplace_back(extra);
     for (std::size_t agents = 1; agents <= 4; ++agents)
-      ltldiff::detail::write_file(
-          base.string() + "-" + std::to_string(agents) + "-agent.svg",
-          ex::bar_chart_svg(cells, agents, {50, 100, 150},
-                            {"base", "ltldog_r", "ltldiff", "gen", "train"}),
-          "SVG file");
+      ltldiff::detail::write_file(base.string() + "-" + std::to_string(agents) + "-agent.svg",
+                                  ex::bar_chart_svg(cells, agents, {50, 100, 150}, methods),
+                                  "SVG file");
   } else {
     std::cout << text;
   }
   return 0;
 }
 
-// The main demo: Lift Barrier, 50 demonstrations per generator, Base / LTLDoG-R / LTLDiff, 20
-// episodes each; a small table and one episode per method as SVG.
+// The main demo: Lift Barrier (or --task), 50 demonstrations per generator, Base / LTLDoG-R /
+// LTLDiff and LTLDiff through the shield, 20 episodes each; a small table and one episode per
+// method as SVG.
 int run_quick(const experiment_options& o, const std::string& command_line) {
-  o.only("--quick", {"--out", "--cache", "--jobs"});
+  o.only("--quick", {"--task", "--out", "--cache", "--jobs"});
   ex::cell_request q = request(o);
-  q.task = "lift_barrier";
+  const arm::task& t = arm::find_task(o.task ? *o.task : "lift_barrier");
+  q.task = t.name;
   q.demos = 50;
   q.episodes = 20;
   q.variants = false;
   const std::filesystem::path out = o.out ? *o.out : "ltldiff-quick";
   if (!o.cache) q.cache = out / "cache";
   std::filesystem::create_directories(out);
-  std::cerr << "ltldiff experiment --quick: Lift Barrier, 50 demonstrations per generator, "
-               "20 evaluation episodes per method\n";
+  std::cerr << "ltldiff experiment --quick: " << t.title
+            << ", 50 demonstrations per generator, 20 evaluation episodes per method\n";
   std::vector<ex::cell_result> cells;
-  for (const char* m : {"base", "ltldog_r", "ltldiff"}) {
+  for (const char* m : {"base", "ltldog_r", "ltldiff", "shielded"}) {
     q.method = m;
-    ex::cell_result r = ex::run_cell(q, &std::cerr, command_line);
+    std::vector<policy::episode_result> episodes;
+    ex::cell_result r = ex::run_cell(q, &std::cerr, command_line, &episodes);
     r.version = LTLDIFF_VERSION;
     ex::write_cell(out / (std::string(m) + ".json"), r);
     // One episode drawn: the first evaluation seed, the final state with every TCP's path.
-    const arm::task& t = arm::find_task(q.task);
-    const ex::method_parts parts = ex::parts_of(m);
-    const ex::cell_paths paths(q, parts);
-    const policy::policy_set pol = policy::load_policy_set(paths.policies);
-    std::optional<policy::chunk_guide> g;
-    if (parts.guided) g = policy::guide_from_safetensors(nn::read_safetensors(paths.guide));
-    const policy::task_formulas fs(t);
-    const std::vector<std::size_t> paper{0};
-    const std::vector<std::uint64_t> seed{ex::evaluation_seed_base};
-    const auto e =
-        policy::run_episodes(t, pol, g ? &*g : nullptr, fs, paper, seed, q.rollout, [](auto...) {});
-    std::mt19937_64 engine(seed[0]);
+    const policy::episode_result& e = episodes.front();
+    std::mt19937_64 engine(ex::evaluation_seed_base);
     arm::world w(t.make_scene(engine));
-    for (const std::vector<double>& a : e[0].episode.actions) w.step(a);
+    for (const std::vector<double>& a : e.episode.actions) w.step(a);
     ltldiff::detail::write_file(out / (std::string(m) + ".svg"),
-                                arm::render_svg(w, e[0].episode.tcp_paths), "SVG file");
+                                arm::render_svg(w, e.episode.tcp_paths), "SVG file");
     cells.push_back(std::move(r));
   }
-  std::cout << "\nLift Barrier, 50 demonstrations, 20 episodes (seeds " << ex::evaluation_seed_base
+  std::cout << "\n"
+            << t.title << ", 50 demonstrations, 20 episodes (seeds " << ex::evaluation_seed_base
             << " ...)\n\n| method | success | 95% CI | satisfied | collisions | mean steps | s |\n"
                "|---|---|---|---|---|---|---|\n";
   for (const ex::cell_result& r : cells)
@@ -285,16 +298,7 @@ int run(args& a) {
   std::string command_line = "ltldiff experiment";
   // The command as given (for the cell's record), rebuilt from what was read.
   for (const std::string& s : p) command_line += " " + s;
-  for (const auto& [flag, value] : {std::pair{"--task", o.task},
-                                    {"--tasks", o.tasks},
-                                    {"--demos", o.demos},
-                                    {"--method", o.method},
-                                    {"--methods", o.methods},
-                                    {"--seed", o.seed},
-                                    {"--episodes", o.episodes},
-                                    {"--steps", o.steps},
-                                    {"--guide-steps", o.guide_steps}})
-    if (value) command_line += std::string(" ") + flag + " " + *value;
+  command_line += options_text(o, {option_role::selection, option_role::setting});
   if (o.quick) {
     if (!p.empty()) throw usage_error::create("--quick takes no sub-command");
     return run_quick(o, command_line + " --quick");
@@ -310,7 +314,7 @@ int run(args& a) {
 
 extern const command experiment_command{
     "experiment", "the paper's experiments: one cell, the grid, the tables; --quick, the demo",
-    "usage: ltldiff experiment --quick [--out DIR]\n"
+    "usage: ltldiff experiment --quick [--task T] [--out DIR]\n"
     "       ltldiff experiment cell --task T --demos N --method M --out FILE.json [--seed S]\n"
     "                               [--episodes E] [--cache DIR] [--steps K] [--guide-steps K]\n"
     "                               [--jobs J] [--quiet]\n"
@@ -322,9 +326,11 @@ extern const command experiment_command{
     "Methods (docs/results.md): base (unconditioned policies, RoboFactory's demonstrations),\n"
     "ltldog_r (the same + g_phi guidance), ltldiff (z_phi-conditioned policies, LTLf-guided\n"
     "demonstrations, g_phi), gen (unconditioned, LTLf-guided demonstrations), train\n"
-    "(conditioned + g_phi, RoboFactory's demonstrations).\n"
-    "  --quick           Lift Barrier, 50 demonstrations, Base / LTLDoG-R / LTLDiff, 20\n"
-    "                    episodes each: a table, each cell's JSON and one episode per method\n"
+    "(conditioned + g_phi, RoboFactory's demonstrations); beyond the paper: shielded (ltldiff\n"
+    "through the shield, 16 candidates), no_dfa_state (ltldiff, g_phi not told the DFA state).\n"
+    "  --quick           Lift Barrier (or --task T), 50 demonstrations, Base / LTLDoG-R /\n"
+    "                    LTLDiff / Shielded, 20 episodes each: a table, each cell's JSON and\n"
+    "                    one episode per method\n"
     "                    as SVG in DIR (default ltldiff-quick)\n"
     "  cell              one cell: datasets and networks from the cache (built if missing), the\n"
     "                    evaluation episodes (seeds 10^8 + k), every figure as JSON\n"
