@@ -124,9 +124,12 @@ int run_cell(const experiment_options& o, const std::string& command_line) {
   o.only("cell", {"--task", "--demos", "--method", "--seed", "--episodes", "--cache", "--out",
                   "--steps", "--guide-steps", "--jobs", "--quiet"});
   if (!o.task) throw usage_error::create("--task NAME is required (ltldiff task list)");
-  if (!o.method)
-    throw usage_error::create(
-        "--method M is required (base, ltldog_r, ltldiff, gen, train, shielded, no_dfa_state)");
+  if (!o.method) {
+    std::string message = "--method M is required (";
+    for (std::size_t k = 0; k < ex::method_keys.size(); ++k)
+      message.append(k ? ", " : "").append(ex::method_keys[k]);
+    throw usage_error::create(message.append(")"));
+  }
   if (!o.demos) throw usage_error::create("--demos N is required");
   if (!o.out) throw usage_error::create("--out FILE.json is required");
   check_method(*o.method);
@@ -330,8 +333,7 @@ extern const command experiment_command{
     "through the shield, 16 candidates), no_dfa_state (ltldiff, g_phi not told the DFA state).\n"
     "  --quick           Lift Barrier (or --task T), 50 demonstrations, Base / LTLDoG-R /\n"
     "                    LTLDiff / Shielded, 20 episodes each: a table, each cell's JSON and\n"
-    "                    one episode per method\n"
-    "                    as SVG in DIR (default ltldiff-quick)\n"
+    "                    one episode per method as SVG in DIR (default ltldiff-quick)\n"
     "  cell              one cell: datasets and networks from the cache (built if missing), the\n"
     "                    evaluation episodes (seeds 10^8 + k), every figure as JSON\n"
     "  grid              every cell of tasks x demos x methods: --print-commands prints one\n"
