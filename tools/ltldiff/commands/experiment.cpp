@@ -150,6 +150,9 @@ int run_cell(const experiment_options& o, const std::string& command_line) {
 }
 
 // The grid's cells as command lines, in an order where cells sharing networks follow each other.
+// By default Base and LTLDiff come first: they share nothing, so two cells running side by side
+// build different networks, and LTLDoG-R (Base's policies), Gen and Train (the datasets) follow
+// them and find what they share in the cache.
 std::vector<std::string> grid_commands(const experiment_options& o, const std::string& self) {
   std::vector<std::string> tasks, methods, demos;
   if (o.tasks)
@@ -158,7 +161,7 @@ std::vector<std::string> grid_commands(const experiment_options& o, const std::s
     for (const ex::paper_task& p : ex::paper_tasks) tasks.emplace_back(p.task);
   for (const std::string& t : tasks) (void)arm::find_task(t);
   methods = o.methods ? split_list(*o.methods)
-                      : std::vector<std::string>{"base", "ltldog_r", "ltldiff", "gen", "train"};
+                      : std::vector<std::string>{"base", "ltldiff", "ltldog_r", "gen", "train"};
   for (const std::string& m : methods) check_method(m);
   demos = split_list(o.demos ? *o.demos : "50,100,150");
   for (const std::string& d : demos) (void)parse_number<std::size_t>(d, "--demos", 1, 100'000);
