@@ -14,6 +14,7 @@
 #include "ltldiff/arm/tasks.hpp"
 #include "ltldiff/policy/rollout.hpp"
 #include "ratio_reporter.hpp"
+#include "untrained_policies.hpp"
 
 namespace {
 
@@ -24,28 +25,17 @@ constexpr std::size_t episodes = 20;
 constexpr long steps = 60;  // 10 decisions of 6 executed actions
 
 policy::policy_set default_policies(const arm::task& t) {
-  std::mt19937_64 scene_engine(1);
-  const arm::world w(t.make_scene(scene_engine));
-  const auto seen =
-      Eigen::Index(policy::observed_size(std::size_t(w.observation_size()), t.agents));
-  policy::policy_set p;
-  p.task = t.name;
-  std::mt19937_64 engine(7);
-  for (std::size_t i = 0; i < t.agents; ++i) {
-    ltldiff::diffusion::denoiser_config c;
-    c.trajectory_size = p.chunk.chunk_size();
-    c.observation_size = std::size_t(seen) * p.chunk.observation_steps;
-    c.hidden = {256, 256, 256};
-    c.time_size = 64;
-    policy::agent_policy a{ltldiff::diffusion::denoiser<float>(c, engine), {}, {}};
-    a.observation.offset = Eigen::VectorXf::Zero(seen);
-    a.observation.scale = Eigen::VectorXf::Constant(seen, 3.0f);
-    a.action.offset = Eigen::VectorXf::Zero(8);
-    a.action.offset.head<7>() = arm::panda_rest_pose().cast<float>();
-    a.action.scale = Eigen::VectorXf::Constant(8, 0.3f);
-    p.agents.push_back(std::move(a));
-  }
-  return p;
+  ltldiff::diffusion::denoiser_config c;
+  c.hidden = {256, 256, 256};
+  c.time_size = 64;
+  return ltldiff::support::untrained_policies(
+      t, {}, 100, c, 7, [](policy::agent_policy& a, Eigen::Index seen) {
+        a.observation.offset = Eigen::VectorXf::Zero(seen);
+        a.observation.scale = Eigen::VectorXf::Constant(seen, 3.0f);
+        a.action.offset = Eigen::VectorXf::Zero(8);
+        a.action.offset.head<7>() = arm::panda_rest_pose().cast<float>();
+        a.action.scale = Eigen::VectorXf::Constant(8, 0.3f);
+      });
 }
 
 void BM_rollout(benchmark::State& state) {

@@ -10,6 +10,7 @@
 #include "ltldiff/policy/chunk_policy.hpp"
 #include "ltldiff/policy/rollout.hpp"
 #include "ltldiff/policy/training.hpp"
+#include "untrained_policies.hpp"
 
 using namespace ltldiff;
 using policy::normalizer;
@@ -135,30 +136,18 @@ namespace {
 
 // Untrained (seeded) policies for a task: enough to test files and rollouts.
 policy::policy_set random_policies(const arm::task& t, bool conditioned, std::uint64_t seed) {
-  std::mt19937_64 scene_engine(1);
-  const arm::world w(t.make_scene(scene_engine));
-  const auto seen =
-      Eigen::Index(policy::observed_size(std::size_t(w.observation_size()), t.agents));
-  policy::policy_set p;
-  p.task = t.name;
-  p.chunk = {.horizon = 4, .observation_steps = 2, .execute = 3};
-  p.schedule_steps = 20;
-  std::mt19937_64 engine(seed);
-  for (std::size_t i = 0; i < t.agents; ++i) {
-    diffusion::denoiser_config c;
-    c.trajectory_size = p.chunk.chunk_size();
-    c.embedding_size = conditioned ? 128 : 0;
-    c.observation_size = std::size_t(2 * seen);
-    c.hidden = {32, 32};
-    c.time_size = 16;
-    policy::agent_policy a{diffusion::denoiser<float>(c, engine), {}, {}};
-    a.observation.offset = Eigen::VectorXf::Random(seen);
-    a.observation.scale = Eigen::VectorXf::Constant(seen, 1.5f);
-    a.action.offset = Eigen::VectorXf::Zero(8);
-    a.action.scale = Eigen::VectorXf::Constant(8, 0.3f);
-    p.agents.push_back(std::move(a));
-  }
-  return p;
+  diffusion::denoiser_config c;
+  c.embedding_size = conditioned ? 128 : 0;
+  c.hidden = {32, 32};
+  c.time_size = 16;
+  return ltldiff::support::untrained_policies(
+      t, {.horizon = 4, .observation_steps = 2, .execute = 3}, 20, c, seed,
+      [](policy::agent_policy& a, Eigen::Index seen) {
+        a.observation.offset = Eigen::VectorXf::Random(seen);
+        a.observation.scale = Eigen::VectorXf::Constant(seen, 1.5f);
+        a.action.offset = Eigen::VectorXf::Zero(8);
+        a.action.scale = Eigen::VectorXf::Constant(8, 0.3f);
+      });
 }
 
 }  // namespace
