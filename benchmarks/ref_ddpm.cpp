@@ -81,9 +81,12 @@ void sample(benchmark::State& state, const reverse_plan& plan, Eigen::Index batc
 }
 
 // The floor: per step, per agent the denoiser's four products, then the regressor's three,
-// on buffers of the right shapes — nothing else. `factored` uses the first-layer shapes the
-// sampler actually multiplies each step (W_x only: 256 × 128 and 256 × 512).
-void floor_products(benchmark::State& state, std::size_t steps, bool factored, Eigen::Index batch) {
+// on buffers of the right shapes — nothing else, with Eigen's product. `factored` uses the
+// first-layer shapes the sampler actually multiplies each step (W_x only: 256 × 128 and
+// 256 × 512); `kernel` multiplies those with the networks' own weight product
+// (nn/detail/gemm.hpp), the floor of what the sampler does now.
+void floor_products(benchmark::State& state, std::size_t steps, bool factored, Eigen::Index batch,
+                    bool kernel = false) {
   reference_models& m = models();
   struct product {
     Eigen::Map<const matrix> w;
@@ -102,7 +105,13 @@ void floor_products(benchmark::State& state, std::size_t steps, bool factored, E
   add(m.g.network().mlp(), 512);
   for (auto _ : state) {
     for (std::size_t s = 0; s < steps; ++s)
-      for (product& p : chain) p.out.noalias() = p.w * p.in;
+      for (product& p : chain)
+        if (kernel)
+          ltldiff::nn::detail::weight_product(p.w.data(), p.w.rows(), p.w.rows(), p.w.cols(),
+                                              p.in.data(), p.in.rows(), batch, p.out.data(),
+                                              p.out.rows(), nullptr);
+        else
+          p.out.noalias() = p.w * p.in;
     benchmark::DoNotOptimize(chain.back().out.data());
   }
   state.SetItemsProcessed(state.iterations() * batch);
@@ -143,6 +152,9 @@ void BM_ref_floor_factored_b64(benchmark::State& s) {
 void BM_ref_floor_factored_ddim10_b1(benchmark::State& s) {
   floor_products(s, 10, true, 1);
 }
+void BM_ref_floor_kernel_b64(benchmark::State& s) {
+  floor_products(s, 100, true, 64, true);
+}
 
 }  // namespace
 
@@ -151,6 +163,7 @@ BENCHMARK(BM_ref_floor_factored_b1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ref_ddpm_b1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ref_floor_b64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ref_floor_factored_b64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ref_floor_kernel_b64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ref_ddpm_b64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ref_floor_ddim10_b1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ref_floor_factored_ddim10_b1)->Unit(benchmark::kMillisecond);
@@ -177,8 +190,15 @@ void print_ratios(const ltldiff::bench::ratio_reporter& r) {
     std::printf("  %-20s %8.3f ms   %.2fx the floor (target <= 1.2)   %.2fx the factored floor\n",
                 rows[i][0], t, t / f, ff > 0 ? t / ff : 0.0);
   }
-  if (const double t = ms("BM_ref_ddpm_b64"); t > 0)
-    std::printf("  batch 64: %.0f joint samples/s (target >= 450)\n", 64e3 / t);
+  if (const double t = ms("BM_ref_ddpm_b64"); t > 0) {
+    std::printf("  batch 64: %.0f joint samples/s (target >= 450)", 64e3 / t);
+    if (const double k = ms("BM_ref_floor_kernel_b64"), f = ms("BM_ref_floor_factored_b64"); k > 0)
+      std::printf(
+          "; %.2fx the weight kernel's factored floor (kernel %s, %.2fx faster than "
+          "Eigen's products)",
+          t / k, ltldiff::nn::detail::weight_kernel(), f / k);
+    std::printf("\n");
+  }
   if (const double t = ms("BM_ref_ddim10_b1"); t > 0)
     std::printf("  DDIM-10 at batch 1: %.3f ms (target <= 2)\n", t);
   std::printf("bfloat16 weights (kernel: %s)\n", ltldiff::nn::detail::bf16_kernel());

@@ -4,8 +4,9 @@
 // e(t) 64) at batch 64 and 256, and of its regressor 704 → 256 → 256 → 512 (Mish; τ_all 512 ‖
 // z_φ 128 ‖ e(t) 64; targets from the smooth robustness of a four-agent formula) at batch 256;
 // float, one thread. Each step is the trainers' own step(), the function train() loops over.
-// The floor is the same forward and backward matrix products (W·in, dW += dA·inᵀ, dIn = Wᵀ·dA,
-// the same Eigen calls on the same shapes) with nothing else.
+// The floor is the same forward and backward matrix products (W·in with the networks' weight
+// product, nn/detail/gemm.hpp; dW += dA·inᵀ and dIn = Wᵀ·dA with Eigen's; the calls the
+// trainers make, on the same shapes) with nothing else.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -132,7 +133,12 @@ void floor_products(benchmark::State& state, const ltldiff::nn::mlp<float>& net,
     d[l] = matrix::Constant(net.weight(l).rows(), batch, 0.01f);
   }
   for (auto _ : state) {
-    for (std::size_t l = 0; l < L; ++l) a[l + 1].noalias() = net.weight(l) * a[l];
+    for (std::size_t l = 0; l < L; ++l) {
+      const auto w = net.weight(l);
+      ltldiff::nn::detail::weight_product(w.data(), w.rows(), w.rows(), w.cols(), a[l].data(),
+                                          a[l].rows(), batch, a[l + 1].data(), a[l + 1].rows(),
+                                          nullptr);
+    }
     for (std::size_t l = L; l-- > 0;) {
       net.weight_of(grad, l).noalias() += d[l] * a[l].transpose();
       if (l > 0) d[l - 1].noalias() = net.weight(l).transpose() * d[l];

@@ -33,11 +33,11 @@ endif()
 
 ltldiff_add_tests(nn_tests nn
   nn/instantiations.cpp nn/activation.cpp nn/mlp.cpp nn/optimizer.cpp nn/time_embedding.cpp
-  nn/random.cpp nn/safetensors.cpp nn/mlp_io.cpp nn/training.cpp nn/bf16.cpp)
-# The bfloat16 kernels are chosen by the compiler's target flags: test the one this machine's
-# -march=native selects (AVX512-BF16, AVX-512 or AVX2) beside the portable one above.
+  nn/random.cpp nn/safetensors.cpp nn/mlp_io.cpp nn/training.cpp nn/bf16.cpp nn/gemm.cpp)
+# The bfloat16 and float weight kernels are chosen by the compiler's target flags: test the ones
+# this machine's -march=native selects (AVX512-BF16, AVX-512 or AVX2) beside the portable ones.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  ltldiff_add_tests(nn_native_tests nn nn/bf16.cpp)
+  ltldiff_add_tests(nn_native_tests nn nn/bf16.cpp nn/gemm.cpp)
   # GCC 12's own AVX-512 intrinsics (_mm512_undefined_*) trip -W(maybe-)uninitialized.
   target_compile_options(nn_native_tests PRIVATE -march=native
                          $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-uninitialized>)

@@ -18,6 +18,7 @@
 #include "ltldiff/error.hpp"
 #include "ltldiff/nn/activation.hpp"
 #include "ltldiff/nn/detail/bf16.hpp"
+#include "ltldiff/nn/detail/gemm.hpp"
 #include "ltldiff/nn/fwd.hpp"
 
 namespace ltldiff::nn {
@@ -233,10 +234,7 @@ class mlp {
   // a = the first x.rows() columns of weight(0) times x (a already widths[1] × B), from the
   // bfloat16 copy when it holds exactly those columns and the batch is small enough.
   void first_columns_product(const Eigen::Ref<const matrix>& x, matrix& a) const {
-    if (uses_half_weights(x.cols()) && half_[0].cols() == x.rows())
-      multiply_half(half_[0], x, a);
-    else
-      a.noalias() = weight(0).leftCols(x.rows()) * x;
+    product(0, x, a, false);
   }
 
   // The first layer's pre-activation buffer (widths[1] × B), for callers that compute
@@ -277,8 +275,7 @@ class mlp {
                             ws.film.bottomRows(n).array();
       }
       ws.out[l + 1].resize(static_cast<Eigen::Index>(blocks_[l + 1].out), B);
-      product(l + 1, ws.out[l], ws.out[l + 1]);
-      ws.out[l + 1].colwise() += bias(l + 1);
+      product(l + 1, ws.out[l], ws.out[l + 1], true);
     }
     return ws.out[L - 1];
   }
@@ -376,12 +373,28 @@ class mlp {
     return map(base + blocks_[l].*field, rows_of(l, field));
   }
 
-  // out = W_l in, from the bfloat16 copy when the batch is small enough.
-  void product(std::size_t l, const matrix& in, matrix& out) const {
-    if (uses_half_weights(in.cols()))
-      multiply_half(half_[l], in, out);
-    else
-      out.noalias() = weight(l) * in;
+  // out = W in (+ b_l), W the first in.rows() columns of W_l (out already sized): from the
+  // bfloat16 copy when it holds exactly those columns and the batch is small enough.
+  template <class In>
+  void product(std::size_t l, const In& in, matrix& out, bool add_bias) const {
+    if (!uses_half_weights(in.cols()) || half_[l].cols() != in.rows())
+      return stored_weights_product(l, in, out, add_bias);
+    multiply_half(half_[l], in, out);
+    if (add_bias) out.colwise() += bias(l);
+  }
+  // The same from the weights themselves (what training differentiates): for float the weight
+  // kernel (nn/detail/gemm.hpp), for double Eigen's product.
+  template <class In>
+  void stored_weights_product(std::size_t l, const In& in, matrix& out, bool add_bias) const {
+    const auto w = weight(l);
+    if constexpr (std::is_same_v<Scalar, float>) {
+      detail::weight_product(w.data(), w.rows(), w.rows(), in.rows(), in.data(), in.outerStride(),
+                             in.cols(), out.data(), out.outerStride(),
+                             add_bias ? bias(l).data() : nullptr);
+    } else {
+      out.noalias() = w.leftCols(in.rows()) * in;
+      if (add_bias) out.colwise() += bias(l);
+    }
   }
 
   // out = W x for the bfloat16 copy W (x: W.cols() × B; out already W.rows() × B).
@@ -412,9 +425,7 @@ class mlp {
   }
 
   void first_layer(mlp_workspace<Scalar>& ws, const Eigen::Ref<const matrix>& x) const {
-    matrix& a = first_preactivation(ws, x.cols());
-    first_columns_product(x, a);
-    a.colwise() += bias(0);
+    product(0, x, first_preactivation(ws, x.cols()), true);
   }
 
   // The training forward on tape.input (and tape.cond with FiLM).
@@ -426,17 +437,15 @@ class mlp {
     tape.film.resize(L - 1);
     for (std::size_t l = 0; l < L; ++l) {
       const matrix& in = l == 0 ? tape.input : tape.next[l - 1];
-      tape.pre[l].noalias() = weight(l) * in;
-      if (l + 1 == L) {
-        tape.pre[l].colwise() += bias(l);
-        break;
-      }
+      tape.pre[l].resize(static_cast<Eigen::Index>(blocks_[l].out), in.cols());
+      stored_weights_product(l, in, tape.pre[l], true);
+      if (l + 1 == L) break;
       if (!film(l)) {
-        bias_activation(l, tape.pre[l], tape.next[l]);
+        activated(tape.pre[l], tape.next[l]);
         continue;
       }
       const auto n = static_cast<Eigen::Index>(blocks_[l].out);
-      bias_activation(l, tape.pre[l], tape.act[l]);
+      activated(tape.pre[l], tape.act[l]);
       tape.film[l].noalias() = film_weight(l) * tape.cond;
       tape.film[l].colwise() += film_bias(l);
       tape.next[l].array() = tape.act[l].array() * (Scalar(1) + tape.film[l].topRows(n).array()) +
@@ -445,16 +454,12 @@ class mlp {
     return tape.pre[L - 1];
   }
 
-  // pre ← pre + b_l column by column and h = act(pre), in one pass while each column is in
-  // cache (the values of a bias pass, a copy and an activation pass).
-  void bias_activation(std::size_t l, matrix& pre, matrix& h) const {
-    const auto b = bias(l);
+  // h = act(pre) column by column, each column copied and activated while it is in cache.
+  void activated(const matrix& pre, matrix& h) const {
     h.resize(pre.rows(), pre.cols());
     for (Eigen::Index j = 0; j < pre.cols(); ++j) {
-      auto p = pre.col(j);
       auto out = h.col(j);
-      p += b;
-      out = p;
+      out = pre.col(j);
       apply_activation(config_.hidden, out);
     }
   }
