@@ -7,6 +7,16 @@ add_executable(ltldiff_cli ltldiff/main.cpp ltldiff/args.cpp
   ltldiff/commands/task.cpp
   ltldiff/commands/gen_data.cpp ltldiff/commands/inspect.cpp ltldiff/commands/render.cpp
   ltldiff/commands/experiment.cpp)
+# The fingerprint of the library's headers, remade whenever one changes: the experiment cache's key.
+file(GLOB_RECURSE ltldiff_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/ltldiff/*.hpp)
+set(ltldiff_fingerprint ${CMAKE_CURRENT_BINARY_DIR}/generated/ltldiff_source_fingerprint.hpp)
+add_custom_command(OUTPUT ${ltldiff_fingerprint}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${ltldiff_fingerprint}
+          -P ${PROJECT_SOURCE_DIR}/cmake/source_fingerprint.cmake
+  DEPENDS ${ltldiff_headers} ${PROJECT_SOURCE_DIR}/cmake/source_fingerprint.cmake
+  COMMENT "Fingerprinting the library's headers")
+target_sources(ltldiff_cli PRIVATE ${ltldiff_fingerprint})
+target_include_directories(ltldiff_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(ltldiff_cli PROPERTIES OUTPUT_NAME ltldiff)
 target_link_libraries(ltldiff_cli PRIVATE ltldiff::ltlf ltldiff::spec ltldiff::nn ltldiff::arm
                       ltldiff::experiment ltldiff_strict ltldiff_native)

@@ -1,6 +1,7 @@
 // One experiment cell end to end: datasets, networks and evaluation, with the cache shared
 // between cells — the policies' purpose, shown on scenes they have not seen (a long test:
 // excluded from the sanitizer run, see tests/CMakeLists.txt).
+#include <algorithm>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -69,4 +70,17 @@ TEST_CASE("cells share the cache entries their methods have in common", "[experi
   CHECK_FALSE(
       experiment::guide_settings_of(q, experiment::parts_of("no_dfa_state")).guidance.dfa_state);
   CHECK(experiment::guide_settings_of(q, experiment::parts_of("ltldiff")).guidance.dfa_state);
+
+  // Every entry lies under the code's folder: other code, or another instruction set, misses.
+  const std::filesystem::path root = experiment::cache_root(q);
+  CHECK(root.parent_path() == q.cache);
+  CHECK(root.filename().string() ==
+        "unversioned-" + std::string(experiment::detail::instruction_set()));
+  for (const auto& p : {base.dataset, base.policies, ltldiff.guide})
+    CHECK(std::mismatch(root.begin(), root.end(), p.begin()).first == root.end());
+  q.code = "0123456789abcdef";
+  const experiment::cell_paths other = paths("base");
+  CHECK(other.dataset.parent_path().parent_path() ==
+        q.cache / ("0123456789abcdef-" + std::string(experiment::detail::instruction_set())));
+  CHECK(other.policies != base.policies);
 }

@@ -1,8 +1,10 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <iomanip>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -144,6 +146,25 @@ TEST_CASE("agents' policies trained on two threads are those trained on one",
   CHECK(one.agents[0].network.network().mlp().parameters() !=
         one.agents[1].network.network().mlp().parameters());
   CHECK(two_log.str() == one_log.str());  // each agent's lines, in agent order
+  CHECK(one_log.str().find("training panda-1's policy") != std::string::npos);
+
+  // The trainer's progress lines on a stream of their own: the same text as from one job, on
+  // that stream only (never written from two threads at once).
+  o.train.log_every = 10;
+  std::ostringstream one_own, one_trainer, two_own, two_trainer;
+  o.train.log = &one_trainer;
+  (void)policy::train_policies(d.dir, o, 4, &one_own, 1);
+  o.train.log = &two_trainer;
+  (void)policy::train_policies(d.dir, o, 4, &two_own, 2);
+  CHECK(one_own.str() == one_log.str());
+  CHECK(two_own.str() == one_own.str());
+  // Each line ends in a measured rate; the rest — step, loss — is the same bits.
+  const auto without_rates = [](const std::ostringstream& s) {
+    return std::regex_replace(s.str(), std::regex("[0-9.]+ steps/s"), "");
+  };
+  CHECK(without_rates(two_trainer) == without_rates(one_trainer));
+  const std::string trainer_lines = without_rates(one_trainer);
+  CHECK(std::count(trainer_lines.begin(), trainer_lines.end(), '\n') == 4);  // 2 agents × 2
 }
 
 TEST_CASE("the guidance pool: every window's chunk noised, scored, conditioned",

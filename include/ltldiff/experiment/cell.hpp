@@ -64,6 +64,10 @@ struct cell_request {
   std::uint64_t seed = 0;  // demonstrations (arm::demo_seed) and network initialisation
   std::size_t episodes = 100;
   std::filesystem::path cache = "ltldiff-cache";
+  // What else decides a cache entry's bytes: the library's code. The ltldiff tool passes the
+  // fingerprint of its headers; a program of your own should pass something that changes with
+  // the library (its version, a commit), or empty its cache after changing it.
+  std::string code = "unversioned";
   unsigned jobs = 1;  // threads generating demonstrations and training the agents' policies
                       // (the results do not depend on it)
   policy::policy_training policy;
@@ -122,6 +126,32 @@ inline void publish(const std::filesystem::path& file, const nn::safetensors& st
 
 }  // namespace detail
 
+namespace detail {
+
+// The instruction set the code was compiled for: the products (nn/detail/gemm.hpp, Eigen's) and
+// the compiler's multiply-add contractions give other bits on another one.
+[[nodiscard]] constexpr const char* instruction_set() noexcept {
+#if defined(__AVX512F__)
+  return "avx512";
+#elif defined(__AVX2__) && defined(__FMA__)
+  return "avx2";
+#elif defined(__AVX__)
+  return "avx";
+#elif defined(__x86_64__) || defined(_M_X64)
+  return "x86-64";
+#else
+  return "generic";
+#endif
+}
+
+}  // namespace detail
+
+// The cache folder of a request: q.cache / "<code>-<instruction set>", so entries made by other
+// code, or by a build for another instruction set, are never reused.
+[[nodiscard]] inline std::filesystem::path cache_root(const cell_request& q) {
+  return q.cache / (q.code + "-" + detail::instruction_set());
+}
+
 // The settings g_φ is trained with for a method.
 [[nodiscard]] inline policy::guide_training guide_settings_of(const cell_request& q,
                                                               const method_parts& m) {
@@ -137,11 +167,12 @@ struct cell_paths {
   cell_paths(const cell_request& q, const method_parts& m) {
     const std::string data = q.task + "-" + std::string(arm::to_string(m.demos)) + "-" +
                              std::to_string(q.demos) + "-s" + std::to_string(q.seed);
-    dataset = q.cache / "datasets" / data;
+    const std::filesystem::path root = cache_root(q);
+    dataset = root / "datasets" / data;
     const std::string pol = data + (m.conditioned ? "-conditioned-" : "-unconditioned-") +
                             detail::fingerprint(detail::policy_settings(q.policy));
-    policies = q.cache / "networks" / (pol + ".safetensors");
-    guide = q.cache / "networks" /
+    policies = root / "networks" / (pol + ".safetensors");
+    guide = root / "networks" /
             (pol + "-guide-" +
              detail::fingerprint(detail::guide_settings(guide_settings_of(q, m))) + ".safetensors");
   }

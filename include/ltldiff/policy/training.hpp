@@ -130,9 +130,11 @@ struct agent_windows {
 }
 
 // Trains the policies of every agent of the dataset in `dir`. `log`, if given, gets a line per
-// agent and the trainer's progress lines. Agent i's weights come from an engine seeded with
-// (seed, i) alone, so `jobs` agents trained at a time on their own threads give the same bits;
-// with several jobs each agent's progress lines are printed when it is done.
+// agent; the trainer's progress lines (o.train.log_every) go to o.train.log, or if that is null
+// to `log`. Agent i's weights come from an engine seeded with (seed, i) alone, so `jobs` agents
+// trained at a time on their own threads give the same bits; with several jobs each agent's
+// lines are buffered and written, in agent order, when all are done — the same text on the same
+// streams as one job writes, and no stream written from two threads.
 [[nodiscard]] inline policy_set train_policies(const std::filesystem::path& dir,
                                                const policy_training& o, std::uint64_t seed,
                                                std::ostream* log = nullptr, unsigned jobs = 1) {
@@ -145,7 +147,8 @@ struct agent_windows {
     episodes.push_back(arm::read_episode(dir, m, k));
   const diffusion::noise_schedule schedule =
       diffusion::noise_schedule::squared_cosine(o.schedule_steps);
-  const auto train_agent = [&](std::size_t i, std::ostream* progress) {
+  // progress: this agent's own lines; trainer_log: its trainer's.
+  const auto train_agent = [&](std::size_t i, std::ostream* progress, std::ostream* trainer_log) {
     agent_windows w = make_windows(episodes, m.episodes, i, o.chunk, o.conditioned);
     normalizer obs = normalizer::moments(w.states, o.observation_floor);
     // Each action entry's range over every step of every chunk (8 × H·M, the same numbers).
@@ -177,10 +180,7 @@ struct agent_windows {
                 << data.trajectories.cols() << " windows of " << m.episodes.size() << " episodes\n"
                 << std::flush;
     diffusion::train_options t = o.train;
-    if (progress == nullptr)
-      t.log = nullptr;
-    else if (t.log == nullptr)
-      t.log = progress;
+    t.log = trainer_log;
     (void)diffusion::train(net, schedule, data, t, engine);
     return agent_policy{std::move(net), std::move(obs), std::move(act)};
   };
@@ -188,17 +188,27 @@ struct agent_windows {
   p.task = m.task;
   p.chunk = o.chunk;
   p.schedule_steps = o.schedule_steps;
+  std::ostream* const trainer_log = o.train.log != nullptr ? o.train.log : log;
   if (jobs <= 1 || m.agents == 1) {
-    for (std::size_t i = 0; i < m.agents; ++i) p.agents.push_back(train_agent(i, log));
+    for (std::size_t i = 0; i < m.agents; ++i) p.agents.push_back(train_agent(i, log, trainer_log));
     return p;
   }
+  // Per agent one buffer per stream (one when both are the same stream).
+  struct buffered {
+    std::ostringstream own, trainer;
+  };
+  const bool one_stream = trainer_log == log;
   std::vector<std::optional<agent_policy>> trained(m.agents);
-  std::vector<std::ostringstream> progress(m.agents);
+  std::vector<buffered> lines(m.agents);
   std::vector<std::exception_ptr> errors(m.agents);
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
     for (std::size_t i; (i = next++) < m.agents;) try {
-        trained[i].emplace(train_agent(i, log != nullptr ? &progress[i] : nullptr));
+        std::ostream* own = log != nullptr ? &lines[i].own : nullptr;
+        std::ostream* trainer = trainer_log == nullptr ? nullptr
+                                : one_stream           ? own
+                                                       : &lines[i].trainer;
+        trained[i].emplace(train_agent(i, own, trainer));
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -208,7 +218,8 @@ struct agent_windows {
   for (std::thread& th : threads) th.join();
   for (std::size_t i = 0; i < m.agents; ++i) {
     if (errors[i]) std::rethrow_exception(errors[i]);
-    if (log != nullptr) *log << progress[i].str() << std::flush;
+    if (log != nullptr) *log << lines[i].own.str() << std::flush;
+    if (trainer_log != nullptr && !one_stream) *trainer_log << lines[i].trainer.str() << std::flush;
     p.agents.push_back(std::move(*trained[i]));
   }
   return p;
