@@ -119,14 +119,30 @@ class margin_context {
   // rigid-body J_v − [x − p_tcp]× J_ω. An object not carried does not depend on the joints.
   [[nodiscard]] tracked_point object_point(
       std::size_t j, const Eigen::Vector3d& local = Eigen::Vector3d::Zero()) const {
+    if (!carried(j)) return fixed(world_->object(j).pose.apply(local));
+    return object_point(j, local, carried_motion(j));
+  }
+
+  // A carried object's geometry and angular velocity, computed once for several of its points.
+  struct motion {
+    detail::carry_geometry geometry;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> angular;
+  };
+  // Precondition: carried(j).
+  [[nodiscard]] motion carried_motion(std::size_t j) const {
+    motion m{carry(j), {}};
+    m.angular = object_angular(j, m.geometry);
+    return m;
+  }
+  // object_point of carried object j from its motion (carried_motion(j)).
+  [[nodiscard]] tracked_point object_point(std::size_t j, const Eigen::Vector3d& local,
+                                           const motion& m) const {
     const object_state& o = world_->object(j);
     tracked_point p = fixed(o.pose.apply(local));
-    if (!carried(j)) return p;
-    const detail::carry_geometry g = carry(j);
     const double share = 1.0 / double(o.holders.size());
     for (const grasp& h : o.holders)
       detail::agent_columns(p, h.arm) += share * jacobians_[h.arm].topRows<3>();
-    p.jacobian -= detail::skew(o.pose.rotation * (local - g.mean_grasp)) * object_angular(j);
+    p.jacobian -= detail::skew(o.pose.rotation * (local - m.geometry.mean_grasp)) * m.angular;
     return p;
   }
 
@@ -141,10 +157,14 @@ class margin_context {
   }
   [[nodiscard]] Eigen::Matrix<double, 3, Eigen::Dynamic> object_angular(std::size_t j) const {
     if (!carried(j)) return Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, joints());
+    return object_angular(j, carry(j));
+  }
+  // The same for carried object j from its geometry (carry(j)).
+  [[nodiscard]] Eigen::Matrix<double, 3, Eigen::Dynamic> object_angular(
+      std::size_t j, const detail::carry_geometry& g) const {
     const object_state& o = world_->object(j);
     const std::size_t first = o.holders.front().arm;
     Eigen::Matrix<double, 3, Eigen::Dynamic> omega = tcp_angular(first);
-    const detail::carry_geometry g = carry(j);
     if (g.tilt_rate != 0) {
       const std::size_t second = o.holders[1].arm;
       Eigen::RowVectorXd d_alpha = g.v.cross(g.d).transpose() * omega;
@@ -332,14 +352,16 @@ namespace detail {
   const world& w = c.state();
   const world_options& opt = w.options();
   const double scale = opt.slip_distance / opt.slip_angle;
-  const carry_geometry g = c.carry(j);
-  const Eigen::Matrix<double, 3, Eigen::Dynamic> omega = c.object_angular(j);
+  // Its geometry and turn once for every hand (each would recompute them).
+  const margin_context::motion motion = c.carried_motion(j);
+  const carry_geometry& g = motion.geometry;
+  const Eigen::Matrix<double, 3, Eigen::Dynamic>& omega = motion.angular;
   margin m = c.constant(std::numeric_limits<double>::infinity());
   for (const grasp& h : w.object(j).holders) {
     const frame<>& tcp = w.arm(h.arm).tcp;
     const grip_drift d = drift(g, tcp, h.object_in_tcp);
     const margin offset =
-        distance(c.tcp(h.arm), c.object_point(j, h.object_in_tcp.inverse().translation));
+        distance(c.tcp(h.arm), c.object_point(j, h.object_in_tcp.inverse().translation, motion));
     // d|e − (e·n) n| = ê⊥ · (de − (e·n) dn), de ≈ (ω_hand − Ω) dq, dn = ω_hand × n.
     margin turn = c.constant(d.turn.norm());
     if (turn.value > 0) {
