@@ -1,11 +1,12 @@
-# cmake -DSOURCE=<project dir> -DOUT=<file> -P source_fingerprint.cmake
+# cmake -DSOURCE=<project dir> -DOUT=<file> [-DBUILD=<text>] -P source_fingerprint.cmake
 # Writes OUT: a C++ header defining LTLDIFF_SOURCE_FINGERPRINT, the first 16 hex digits of a
-# SHA-256 over every library header's path and contents. The experiment tool keys its cache on
+# SHA-256 over BUILD (the compiler, build type and Eigen version) and every library header's
+# path and contents. The experiment tool keys its cache on
 # it (docs/results.md, "Cache"), so datasets and networks made by other code are never reused.
 # OUT is rewritten only when the fingerprint changes.
 file(GLOB_RECURSE headers RELATIVE "${SOURCE}" "${SOURCE}/include/ltldiff/*.hpp")
 list(SORT headers)
-set(listing "")
+set(listing "${BUILD}\n")
 foreach(h IN LISTS headers)
   file(SHA256 "${SOURCE}/${h}" digest)
   string(APPEND listing "${h} ${digest}\n")

@@ -42,6 +42,21 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(nn_native_tests PRIVATE -march=native
                          $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-uninitialized>)
 endif()
+# On an AVX-512 machine -march=native never selects the AVX2 weight kernel: test it on its own
+# where this machine can run it.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+  check_cxx_source_runs([[
+int main() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 0 : 1; }
+]] LTLDIFF_HOST_RUNS_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(LTLDIFF_HOST_RUNS_AVX2)
+    ltldiff_add_tests(nn_avx2_tests nn nn/gemm.cpp)
+    target_compile_options(nn_avx2_tests PRIVATE -mavx2 -mfma -mno-avx512f
+                           $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-uninitialized>)
+  endif()
+endif()
 ltldiff_add_tests(trajectory_tests trajectory trajectory/instantiations.cpp trajectory/predicates.cpp)
 ltldiff_add_tests(diffusion_tests diffusion diffusion/instantiations.cpp diffusion/schedule.cpp
   diffusion/reverse_plan.cpp diffusion/network.cpp diffusion/satisfaction.cpp

@@ -7,13 +7,20 @@ add_executable(ltldiff_cli ltldiff/main.cpp ltldiff/args.cpp
   ltldiff/commands/task.cpp
   ltldiff/commands/gen_data.cpp ltldiff/commands/inspect.cpp ltldiff/commands/render.cpp
   ltldiff/commands/experiment.cpp)
-# The fingerprint of the library's headers, remade whenever one changes: the experiment cache's key.
+# The experiment cache's key: a fingerprint of the library's headers and of what else decides
+# the bits (compiler, build type, Eigen), remade whenever a header changes. The header list is
+# a file rewritten when it changes, so removing or renaming a header remakes it too.
 file(GLOB_RECURSE ltldiff_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/ltldiff/*.hpp)
+set(ltldiff_header_list ${CMAKE_CURRENT_BINARY_DIR}/generated/ltldiff_headers.txt)
+string(REPLACE ";" "\n" ltldiff_header_lines "${ltldiff_headers}")
+file(CONFIGURE OUTPUT ${ltldiff_header_list} CONTENT "${ltldiff_header_lines}\n")
 set(ltldiff_fingerprint ${CMAKE_CURRENT_BINARY_DIR}/generated/ltldiff_source_fingerprint.hpp)
+set(ltldiff_build_key "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} Eigen ${Eigen3_VERSION}")
 add_custom_command(OUTPUT ${ltldiff_fingerprint}
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${ltldiff_fingerprint}
-          -P ${PROJECT_SOURCE_DIR}/cmake/source_fingerprint.cmake
-  DEPENDS ${ltldiff_headers} ${PROJECT_SOURCE_DIR}/cmake/source_fingerprint.cmake
+          "-DBUILD=${ltldiff_build_key}" -P ${PROJECT_SOURCE_DIR}/cmake/source_fingerprint.cmake
+  DEPENDS ${ltldiff_headers} ${ltldiff_header_list}
+          ${PROJECT_SOURCE_DIR}/cmake/source_fingerprint.cmake
   COMMENT "Fingerprinting the library's headers")
 target_sources(ltldiff_cli PRIVATE ${ltldiff_fingerprint})
 target_include_directories(ltldiff_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -77,10 +77,15 @@ TEST_CASE("cells share the cache entries their methods have in common", "[experi
   CHECK(root.filename().string() ==
         "unversioned-" + std::string(experiment::detail::instruction_set()));
   for (const auto& p : {base.dataset, base.policies, ltldiff.guide})
-    CHECK(std::mismatch(root.begin(), root.end(), p.begin()).first == root.end());
+    CHECK(std::mismatch(root.begin(), root.end(), p.begin(), p.end()).first == root.end());
   q.code = "0123456789abcdef";
   const experiment::cell_paths other = paths("base");
   CHECK(other.dataset.parent_path().parent_path() ==
         q.cache / ("0123456789abcdef-" + std::string(experiment::detail::instruction_set())));
   CHECK(other.policies != base.policies);
+  for (const char* bad : {"", "..", "a/b"}) {
+    q.code = bad;
+    CHECK_THROWS_WITH(experiment::cache_root(q),
+                      "cell: the code '" + std::string(bad) + "' is not a folder name");
+  }
 }

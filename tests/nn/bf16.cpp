@@ -3,6 +3,7 @@
 // the project's flags, and into nn_native_tests with -march=native, so the kernel this
 // machine's flags select (AVX512-BF16, AVX-512 or AVX2 widening) is the one tested.
 #include "ltldiff/nn/detail/bf16.hpp"
+#include "ltldiff/nn/detail/gemm.hpp"
 #include "ltldiff/nn/mlp.hpp"
 
 #include <cmath>
@@ -159,8 +160,17 @@ TEST_CASE("an mlp with half-width weights computes with its weights rounded to b
         0.02f * rounded_product.cwiseAbs().maxCoeff());
   CHECK_FALSE(a.cwiseEqual(float_product).all());
   view.first_columns_product(x.topRows(20).leftCols(2), a);  // other columns: the float weights
-  CHECK(
-      a.cwiseEqual(Eigen::MatrixXf(view.weight(0).leftCols(20) * x.topRows(20).leftCols(2))).all());
+  Eigen::MatrixXf by_kernel(64, 2);
+  const Eigen::MatrixXf x20 = x.topRows(20).leftCols(2);
+  ltldiff::nn::detail::weight_product(view.weight(0).data(), 64, 64, 20, x20.data(), 20, 2,
+                                      by_kernel.data(), 64, nullptr);
+  CHECK(a.cwiseEqual(by_kernel).all());
+  // A product into a buffer of the wrong shape is refused, not written past its end.
+  Eigen::MatrixXf small(64, 1);
+  CHECK_THROWS_WITH(view.first_columns_product(xs, small),
+                    "mlp: layer 0 output buffer: expected 64×2, got 64×1");
+  CHECK_THROWS_AS(view.first_columns_product(Eigen::MatrixXf::Zero(41, 2), a),
+                  ltldiff::dimension_error);
   // Double networks have no bfloat16 path.
   mlp<double> twin(ltldiff::nn::mlp_config{{3, 4, 2}, ltldiff::nn::activation::mish}, rng);
   CHECK_THROWS_WITH(twin.set_half_weights(true), "mlp: bfloat16 weights are for float networks");

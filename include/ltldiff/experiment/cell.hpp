@@ -124,10 +124,6 @@ inline void publish(const std::filesystem::path& file, const nn::safetensors& st
   return s.str();
 }
 
-}  // namespace detail
-
-namespace detail {
-
 // The instruction set the code was compiled for: the products (nn/detail/gemm.hpp, Eigen's) and
 // the compiler's multiply-add contractions give other bits on another one.
 [[nodiscard]] constexpr const char* instruction_set() noexcept {
@@ -148,8 +144,13 @@ namespace detail {
 
 // The cache folder of a request: q.cache / "<code>-<instruction set>", so entries made by other
 // code, or by a build for another instruction set, are never reused.
+// A code that is not one folder name (empty, a path, "." or "..") is an error.
 [[nodiscard]] inline std::filesystem::path cache_root(const cell_request& q) {
-  return q.cache / (q.code + "-" + detail::instruction_set());
+  if (q.code.empty() || q.code == "." || q.code == ".." ||
+      q.code.find_first_of("/\\") != std::string::npos)
+    throw error::create(
+        std::string("cell: the code '").append(q.code).append("' is not a folder name"));
+  return q.cache / std::string(q.code).append("-").append(detail::instruction_set());
 }
 
 // The settings g_φ is trained with for a method.

@@ -231,8 +231,9 @@ class mlp {
     return run_preactivated(ws, &c);
   }
 
-  // a = the first x.rows() columns of weight(0) times x (a already widths[1] × B), from the
-  // bfloat16 copy when it holds exactly those columns and the batch is small enough.
+  // a = the first x.rows() columns of weight(0) times x (a already widths[1] × B, x at most
+  // input_size() rows: otherwise a dimension_error), from the bfloat16 copy when it holds
+  // exactly those columns and the batch is small enough.
   void first_columns_product(const Eigen::Ref<const matrix>& x, matrix& a) const {
     product(0, x, a, false);
   }
@@ -379,6 +380,7 @@ class mlp {
   void product(std::size_t l, const In& in, matrix& out, bool add_bias) const {
     if (!uses_half_weights(in.cols()) || half_[l].cols() != in.rows())
       return stored_weights_product(l, in, out, add_bias);
+    check_product(l, in, out);
     multiply_half(half_[l], in, out);
     if (add_bias) out.colwise() += bias(l);
   }
@@ -387,6 +389,7 @@ class mlp {
   template <class In>
   void stored_weights_product(std::size_t l, const In& in, matrix& out, bool add_bias) const {
     const auto w = weight(l);
+    check_product(l, in, out);
     if constexpr (std::is_same_v<Scalar, float>) {
       detail::weight_product(w.data(), w.rows(), w.rows(), in.rows(), in.data(), in.outerStride(),
                              in.cols(), out.data(), out.outerStride(),
@@ -395,6 +398,22 @@ class mlp {
       out.noalias() = w.leftCols(in.rows()) * in;
       if (add_bias) out.colwise() += bias(l);
     }
+  }
+
+  // The kernels write through out.data(): a wrong shape is an error, not an overrun.
+  template <class In>
+  void check_product(std::size_t l, const In& in, const matrix& out) const {
+    const auto w = weight(l);
+    if (in.rows() > w.cols())
+      throw dimension_error::create("mlp",
+                                    std::string("layer ")
+                                        .append(std::to_string(l))
+                                        .append(" input rows (at most its weights' columns)"),
+                                    w.cols(), in.rows());
+    if (out.rows() != w.rows() || out.cols() != in.cols())
+      throw dimension_error::create(
+          "mlp", std::string("layer ").append(std::to_string(l)).append(" output buffer"),
+          {w.rows(), in.cols()}, {out.rows(), out.cols()});
   }
 
   // out = W x for the bfloat16 copy W (x: W.cols() × B; out already W.rows() × B).

@@ -130,11 +130,12 @@ struct agent_windows {
 }
 
 // Trains the policies of every agent of the dataset in `dir`. `log`, if given, gets a line per
-// agent; the trainer's progress lines (o.train.log_every) go to o.train.log, or if that is null
-// to `log`. Agent i's weights come from an engine seeded with (seed, i) alone, so `jobs` agents
-// trained at a time on their own threads give the same bits; with several jobs each agent's
-// lines are buffered and written, in agent order, when all are done — the same text on the same
-// streams as one job writes, and no stream written from two threads.
+// agent, and the trainer's progress lines (o.train.log_every) go to o.train.log, or if that is
+// null to `log`; without `log` nothing is written (as train_guide). Agent i's weights come from an
+// engine seeded with (seed, i) alone, so `jobs` agents trained at a time on their own threads give
+// the same bits; with several jobs each agent's lines are buffered and written, in agent order,
+// when all are done — the same text on the same streams as one job writes, and no stream written
+// from two threads.
 [[nodiscard]] inline policy_set train_policies(const std::filesystem::path& dir,
                                                const policy_training& o, std::uint64_t seed,
                                                std::ostream* log = nullptr, unsigned jobs = 1) {
@@ -188,7 +189,7 @@ struct agent_windows {
   p.task = m.task;
   p.chunk = o.chunk;
   p.schedule_steps = o.schedule_steps;
-  std::ostream* const trainer_log = o.train.log != nullptr ? o.train.log : log;
+  std::ostream* const trainer_log = log == nullptr ? nullptr : o.train.log ? o.train.log : log;
   if (jobs <= 1 || m.agents == 1) {
     for (std::size_t i = 0; i < m.agents; ++i) p.agents.push_back(train_agent(i, log, trainer_log));
     return p;

@@ -11,7 +11,6 @@
 #pragma once
 
 #include <algorithm>
-#include <cstdint>
 
 #include <Eigen/Core>
 
@@ -86,8 +85,8 @@ struct isa {
 #endif
 
 constexpr int block_rows = 2 * isa::lanes;
-// Columns of W per pass: a block's slice of W (block_rows × 256 floats, 32 KB with AVX-512) and
-// x's (256 × nr) stay in the first-level cache while the block's columns of y are computed.
+// Columns of W per pass: x's slice for a column block (256 × nr floats) stays in the first-level
+// cache while every row block of W streams past it, and W's slice (rows × 256) in the second.
 constexpr Eigen::Index chunk = 256;
 
 // y[0:rows, 0:NR] (+)= W[0:rows, 0:depth] x[0:depth, 0:NR] for rows ≤ block_rows; Full: rows ==
@@ -100,7 +99,8 @@ inline void block(const float* w, Eigen::Index ldw, Eigen::Index depth, const fl
   constexpr int L = isa::lanes;
   const int r0 = Full ? L : std::min(rows, L), r1 = Full ? L : std::max(rows - L, 0);
   typename isa::reg acc0[NR], acc1[NR];
-  // Unrolled at any optimisation level: the accumulators must live in registers.
+  // Unrolled (at -O1 and above) whatever the compiler's heuristics: the accumulators must live
+  // in registers.
   LTLDIFF_UNROLL
   for (int j = 0; j < NR; ++j) acc0[j] = acc1[j] = isa::zero();
   for (Eigen::Index k = 0; k < depth; ++k) {
@@ -195,3 +195,6 @@ inline void weight_product(const float* w, Eigen::Index ldw, Eigen::Index rows, 
 }
 
 }  // namespace ltldiff::nn::detail
+
+#undef LTLDIFF_UNROLL
+#undef LTLDIFF_WEIGHT_KERNEL
