@@ -14,7 +14,7 @@ file(GLOB_RECURSE ltldiff_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/includ
 set(ltldiff_header_list ${CMAKE_CURRENT_BINARY_DIR}/generated/ltldiff_headers.txt)
 string(REPLACE ";" "\n" ltldiff_header_lines "${ltldiff_headers}")
 file(CONFIGURE OUTPUT ${ltldiff_header_list} CONTENT "${ltldiff_header_lines}\n")
-set(ltldiff_fingerprint ${CMAKE_CURRENT_BINARY_DIR}/generated/ltldiff_source_fingerprint.hpp)
+set(ltldiff_fingerprint ${CMAKE_CURRENT_BINARY_DIR}/generated/source_fingerprint.cpp)
 set(ltldiff_build_key "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} Eigen ${Eigen3_VERSION}")
 add_custom_command(OUTPUT ${ltldiff_fingerprint}
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${ltldiff_fingerprint}
@@ -22,8 +22,9 @@ add_custom_command(OUTPUT ${ltldiff_fingerprint}
   DEPENDS ${ltldiff_headers} ${ltldiff_header_list}
           ${PROJECT_SOURCE_DIR}/cmake/source_fingerprint.cmake
   COMMENT "Fingerprinting the library's headers")
+# Its own translation unit: a new fingerprint recompiles this line only, and the other sources'
+# command lines stay those of every other build of them (ccache hits across presets).
 target_sources(ltldiff_cli PRIVATE ${ltldiff_fingerprint})
-target_include_directories(ltldiff_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(ltldiff_cli PROPERTIES OUTPUT_NAME ltldiff)
 target_link_libraries(ltldiff_cli PRIVATE ltldiff::ltlf ltldiff::spec ltldiff::nn ltldiff::arm
                       ltldiff::experiment ltldiff_strict ltldiff_native)

@@ -23,13 +23,14 @@
 #include "ltldiff/experiment/chart.hpp"
 #include "ltldiff/experiment/tables.hpp"
 
-#include "ltldiff_source_fingerprint.hpp"  // generated: tools/CMakeLists.txt
-
 #ifndef LTLDIFF_VERSION
 #error "LTLDIFF_VERSION comes from the project version in CMakeLists.txt"
 #endif
 
 namespace ltldiff::cli {
+
+// The library headers' fingerprint (generated: tools/CMakeLists.txt), the cache's key.
+extern const char* const source_fingerprint;
 namespace {
 
 namespace ex = ltldiff::experiment;
@@ -107,7 +108,7 @@ std::string fixed(double v, const char* format) {
 // The request of a cell from the options (training settings shared by cell and grid).
 ex::cell_request request(const experiment_options& o) {
   ex::cell_request q;
-  q.code = LTLDIFF_SOURCE_FINGERPRINT;
+  q.code = source_fingerprint;
   if (o.seed) q.seed = parse_number<std::uint64_t>(*o.seed, "--seed", 0, 999'999);
   if (o.episodes) q.episodes = parse_number<std::size_t>(*o.episodes, "--episodes", 1, 100'000);
   if (o.cache) q.cache = *o.cache;
