@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <iomanip>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -158,9 +157,14 @@ TEST_CASE("agents' policies trained on two threads are those trained on one",
   (void)policy::train_policies(d.dir, o, 4, &two_own, 2);
   CHECK(one_own.str() == one_log.str());
   CHECK(two_own.str() == one_own.str());
-  // Each line ends in a measured rate; the rest — step, loss — is the same bits.
+  // Each line ends in a measured rate ("  12.3 steps/s"); the rest — step, loss — is the same
+  // bits.
   const auto without_rates = [](const std::ostringstream& s) {
-    return std::regex_replace(s.str(), std::regex("[0-9.]+ steps/s"), "");
+    std::istringstream in(s.str());
+    std::string out;
+    for (std::string line; std::getline(in, line);)
+      out.append(line.substr(0, line.rfind("  "))).append("\n");
+    return out;
   };
   CHECK(without_rates(two_trainer) == without_rates(one_trainer));
   const std::string trainer_lines = without_rates(one_trainer);
