@@ -18,6 +18,7 @@ option(LTLDIFF_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 option(LTLDIFF_INSTALL "Generate the install target" ${LTLDIFF_MAIN_PROJECT})
 
 include(GNUInstallDirs)
+include(cmake/ltldiff_groups.cmake)
 
 # One INTERFACE target per module, each with only its own dependencies (README, "Using it
 # from CMake"):
@@ -137,6 +138,7 @@ if(LTLDIFF_BUILD_TESTS OR LTLDIFF_BUILD_BENCHMARKS)
   add_library(ltldiff_test_data OBJECT tests/support/data_dir.cpp)
   target_compile_definitions(ltldiff_test_data PRIVATE LTLDIFF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   target_link_libraries(ltldiff_test_data PRIVATE ltldiff_strict)
+  target_compile_features(ltldiff_test_data PRIVATE cxx_std_20)
 endif()
 
 if(LTLDIFF_BUILD_EXAMPLES)

@@ -28,12 +28,12 @@ std::vector<frame<>> placed(const arm_model<7>& m, const frame<>& base, const jo
   return poses;
 }
 
-const shape cube = shape::box(0.04, 0.04, 0.04);
+const shape cube_shape = shape::box(0.04, 0.04, 0.04);
 
 }  // namespace
 
 TEST_CASE("object pairs: apart, touching and overlapping", "[arm][collision]") {
-  collision_world c({}, {{cube}, {cube}}, robofactory_table());
+  collision_world c({}, {{cube_shape}, {cube_shape}}, robofactory_table());
   c.set_object_pose(0, frame<>::offset(0, 0, 0.02));
   // Resting on the table and beside each other, touching: nothing counts (the margin).
   c.set_object_pose(1, frame<>::offset(0.04, 0, 0.02));
@@ -93,7 +93,7 @@ TEST_CASE("two arms: distance equals the gap between their widest proxies", "[ar
 
 TEST_CASE("the fingers against the table and an object", "[arm][collision]") {
   const arm_model<7> m = panda_model();
-  collision_world c({part_shapes(m)}, {{cube}}, robofactory_table());
+  collision_world c({part_shapes(m)}, {{cube_shape}}, robofactory_table());
   c.set_object_pose(0, frame<>::offset(2, 0, 0.02));  // out of reach
   const auto finger_hits_table = [&](double tcp_z) {
     // The TCP pose straight down at height tcp_z, by IK.
@@ -116,7 +116,7 @@ TEST_CASE("the fingers against the table and an object", "[arm][collision]") {
 }
 
 TEST_CASE("collision_world refuses bad indices and sizes", "[arm][collision]") {
-  collision_world c({{cube}}, {{cube}}, robofactory_table());
+  collision_world c({{cube_shape}}, {{cube_shape}}, robofactory_table());
   CHECK_THROWS_AS(c.set_arm_parts(1, std::vector<frame<>>(1)), ltldiff::error);
   CHECK_THROWS_AS(c.set_arm_parts(0, std::vector<frame<>>(2)), ltldiff::dimension_error);
   CHECK_THROWS_AS(c.set_object_pose(1, {}), ltldiff::error);

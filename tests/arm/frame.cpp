@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "draw.hpp"
+
 using namespace ltldiff::arm;
 using matrix3 = Eigen::Matrix3d;
 using vector3 = Eigen::Vector3d;
@@ -68,11 +70,11 @@ TEST_CASE("the rotation error is the rotation vector from current to target", "[
   INFO("seed " << seed);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
-  const matrix3 current = exp_so3(vector3(u(rng), u(rng), u(rng)) * 2);
+  const matrix3 current = exp_so3(ltldiff::support::draw_vector3(u, rng) * 2);
   SECTION("over the whole range of angles, including near 0 and near pi") {
     for (const double angle :
          {0.0, 1e-9, 1e-4, 0.3, 2.0, std::numbers::pi - 1e-4, std::numbers::pi - 1e-9}) {
-      const vector3 axis = vector3(u(rng), u(rng), u(rng)).normalized();
+      const vector3 axis = ltldiff::support::draw_vector3(u, rng).normalized();
       const vector3 w = angle * axis;
       const matrix3 target = (angle == 0 ? matrix3::Identity() : exp_so3(w)) * current;
       INFO("angle " << angle);
@@ -80,7 +82,7 @@ TEST_CASE("the rotation error is the rotation vector from current to target", "[
     }
   }
   SECTION("exactly a half turn: the axis up to sign, the angle pi") {
-    const vector3 axis = vector3(u(rng), u(rng), u(rng)).normalized();
+    const vector3 axis = ltldiff::support::draw_vector3(u, rng).normalized();
     const matrix3 target = exp_so3(std::numbers::pi * axis) * current;
     const vector3 e = rotation_error(target, current);
     CHECK(e.norm() == Approx(std::numbers::pi));

@@ -3,8 +3,11 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include <catch2/catch.hpp>
+
+#include "draw.hpp"
 
 using namespace ltldiff::arm;
 using Eigen::Vector2d;
@@ -18,7 +21,7 @@ double sampled_half_extent(const shape& s, const frame<>& w, const Vector3d& u) 
   std::uniform_real_distribution<double> unit(-1, 1);
   double best = -1e9;
   for (int n = 0; n < 20000; ++n) {
-    Vector3d x(unit(rng), unit(rng), unit(rng));
+    Vector3d x = ltldiff::support::draw_vector3(unit, rng);
     if (s.kind == shape_kind::box) {
       x = x.cwiseProduct(s.size / 2);
     } else {
@@ -28,7 +31,7 @@ double sampled_half_extent(const shape& s, const frame<>& w, const Vector3d& u) 
       if (s.kind == shape_kind::cylinder) {
         x = s.radius * rim + Vector3d(0, 0, z);
       } else {
-        const Vector3d dir = Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+        const Vector3d dir = ltldiff::support::draw_vector3(unit, rng).normalized();
         x = Vector3d(0, 0, z) + s.radius * dir;
       }
     }
@@ -63,7 +66,7 @@ TEST_CASE("the width between the fingers is the box's within the pads' strip", "
     double lo = 1e9, hi = -1e9;
     for (int n = 0; n < 400000; ++n) {
       const Vector3d x =
-          w.apply(Vector3d(unit(rng), unit(rng), unit(rng)).cwiseProduct(s.size / 2));
+          w.apply(ltldiff::support::draw_vector3(unit, rng).cwiseProduct(s.size / 2));
       if (std::abs(across.dot(x - p)) > pad / 2) continue;
       lo = std::min(lo, u.dot(x));
       hi = std::max(hi, u.dot(x));
@@ -105,6 +108,25 @@ TEST_CASE("containment with a margin", "[arm][shape]") {
   CHECK(contains(cap, cap.pose, Vector3d(0, 0.34, 0)));
   CHECK_FALSE(contains(cap, cap.pose, Vector3d(0, 0.36, 0)));
   CHECK(contains(cap, cap.pose, Vector3d(0.049, 0.15, 0)));
+}
+
+TEST_CASE("a capsule between two points: centred, its axis along the segment", "[arm][shape]") {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal;
+  std::vector<Vector3d> directions{Vector3d::UnitZ(), -Vector3d::UnitZ(), Vector3d::UnitX(),
+                                   Vector3d(1e-7, 0, -1).normalized(), Vector3d(0, 1e-3, -1)};
+  for (int k = 0; k < 200; ++k) directions.push_back(ltldiff::support::draw_vector3(normal, rng));
+  for (const Vector3d& d : directions) {
+    INFO("direction " << d.transpose());
+    const Vector3d a(0.1, -0.2, 0.3), b = a + 0.4 * d.normalized();
+    const shape cap = shape::capsule_between(a, b, 0.05);
+    const Eigen::Matrix3d& r = cap.pose.rotation;
+    CHECK((r.transpose() * r - Eigen::Matrix3d::Identity()).norm() < 1e-12);
+    CHECK(r.determinant() == Approx(1).margin(1e-12));
+    CHECK((r.col(2) - d.normalized()).norm() < 1e-12);
+    CHECK((cap.pose.translation - (a + b) / 2).norm() < 1e-15);
+    CHECK(cap.length == Approx(0.4));
+  }
 }
 
 TEST_CASE("footprints and their overlap", "[arm][shape]") {

@@ -203,6 +203,18 @@ expect_match check-help 0 'Exit status: 0 satisfied, 1 violated, 2 error\.' -- "
 expect unknown-command 2 '' "ltldiff: unknown command 'frob'" -- "$bin" frob
 expect version 0 "ltldiff $version" '' -- "$bin" --version
 
+# Git-style helpers: ltldiff links the standard library alone (its start-up), and runs the arm
+# world's commands and generate in helper executables, with their help and exit codes.
+needed=$(readelf -d "$bin" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')
+expect links-no-world-or-http 1 '' '' -- grep -E 'fcl|ccd|octomap|ssl|crypto|brotli|httplib|libz' <<<"$needed"
+expect_match links-libstdcxx 0 '^libstdc\+\+' -- echo "$needed"
+expect_match helper-help 0 '^usage: ltldiff task list$' -- "$bin" task --help
+expect_match helper-help-generate 0 '^usage: ltldiff generate ' -- "$bin" generate --help
+expect helper-usage-error 2 '' "ltldiff task: 'task list' takes no task name" -- "$bin" task list x
+mkdir "$tmp/alone" && cp "$bin" "$tmp/alone/ltldiff"
+expect helper-missing 2 '' "ltldiff task: cannot run its helper ltldiff-arm: tried $tmp/alone/ltldiff-arm (No such file or directory)" -- \
+  "$tmp/alone/ltldiff" task list
+
 # tensors: a weight file written byte by byte (perl is in every Debian base system).
 header='{"__metadata__":{"widths":"2,1"},"w":{"dtype":"F64","shape":[1,2],"data_offsets":[0,16]}}'
 perl -e 'print pack("Q<", length $ARGV[0]), $ARGV[0], "\0" x 16' "$header" >"$tmp/w.safetensors"

@@ -19,3 +19,12 @@ else()
 endif()
 step(${CMAKE_COMMAND} --build ${WORK}/build)
 step(${WORK}/build/consumer)
+
+# The installed tool finds its helper executables (bin/ltldiff runs libexec/ltldiff/ltldiff-arm).
+if(MODE STREQUAL "find_package" AND USES STREQUAL "all" AND EXISTS ${WORK}/prefix/bin/ltldiff)
+  execute_process(COMMAND ${WORK}/prefix/bin/ltldiff task list RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "pick_meat")
+    message(FATAL_ERROR "installed 'ltldiff task list' failed (${rc}):\n${out}\n${err}")
+  endif()
+endif()

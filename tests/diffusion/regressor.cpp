@@ -9,7 +9,7 @@
 
 using namespace ltldiff::diffusion;
 using namespace ltldiff::trajectory;
-using matrix = Eigen::MatrixXd;
+using matrix_d = Eigen::MatrixXd;
 
 namespace {
 
@@ -32,19 +32,19 @@ TEST_CASE("the regressor loss is the paper's and its gradient is exact", "[diffu
   std::normal_distribution<double> d(0.0, 1.0);
   const bool logit = GENERATE(true, false);
   const Eigen::Index n = 5, B = 4;
-  matrix out(n + (logit ? 1 : 0), B), target(n, B);
+  matrix_d out(n + (logit ? 1 : 0), B), target(n, B);
   for (Eigen::Index i = 0; i < out.size(); ++i) out.data()[i] = d(rng);
   for (Eigen::Index i = 0; i < target.size(); ++i) target.data()[i] = 0.3 * d(rng);
   out.col(0) *= 0.1;  // one sample inside the unit ball: the norm penalty is off
   const std::vector<double> sat{1, 0, 1, 0};
-  matrix grad;
+  matrix_d grad;
   const double loss = regressor_loss<double>(out, target, sat, grad);
   double expected = 0;
   for (Eigen::Index j = 0; j < B; ++j)
     expected += reference_loss(out.col(j), target.col(j), sat[std::size_t(j)]);
   CHECK(loss == Approx(expected / B));
   for (Eigen::Index i = 0; i < out.size(); ++i) {
-    matrix up = out, down = out, scratch;
+    matrix_d up = out, down = out, scratch;
     up.data()[i] += 1e-6, down.data()[i] -= 1e-6;
     const double fd = (regressor_loss<double>(up, target, sat, scratch) -
                        regressor_loss<double>(down, target, sat, scratch)) /
@@ -54,16 +54,16 @@ TEST_CASE("the regressor loss is the paper's and its gradient is exact", "[diffu
 }
 
 TEST_CASE("the regressor loss stays finite for extreme logits", "[diffusion][regressor]") {
-  matrix out = matrix::Zero(3, 2), target = matrix::Zero(2, 2), grad;
+  matrix_d out = matrix_d::Zero(3, 2), target = matrix_d::Zero(2, 2), grad;
   out(2, 0) = 800, out(2, 1) = -800;
   const std::vector<double> sat{0, 1};
   const double loss = regressor_loss<double>(out, target, sat, grad);
   CHECK(loss == Approx(0.1 * 800));  // each wrong by 800 nats, mean over 2, weight 0.1
   CHECK(grad.allFinite());
   CHECK_THROWS_WITH(
-      regressor_loss<double>(matrix::Zero(4, 2), target, sat, grad),
+      regressor_loss<double>(matrix_d::Zero(4, 2), target, sat, grad),
       "regressor loss: output (the target's shape, or one row more): expected 2×2, got 4×2");
-  CHECK_THROWS_WITH(regressor_loss<double>(matrix::Zero(3, 0), matrix::Zero(2, 0), {}, grad),
+  CHECK_THROWS_WITH(regressor_loss<double>(matrix_d::Zero(3, 0), matrix_d::Zero(2, 0), {}, grad),
                     "regressor loss: empty batch");
 }
 

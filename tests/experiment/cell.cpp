@@ -1,6 +1,6 @@
 // One experiment cell end to end: datasets, networks and evaluation, with the cache shared
 // between cells — the policies' purpose, shown on scenes they have not seen (a long test:
-// excluded from the sanitizer run, see tests/CMakeLists.txt).
+// excluded from the sanitizer run by its [long] tag, see tests/CMakeLists.txt).
 #include <algorithm>
 #include <filesystem>
 #include <random>
@@ -13,7 +13,7 @@
 using namespace ltldiff;
 
 TEST_CASE("a Pick Meat cell: Base policies from 50 demonstrations succeed on new scenes",
-          "[experiment][cell]") {
+          "[experiment][cell][long]") {
   const auto cache = std::filesystem::temp_directory_path() /
                      ("ltldiff_cell_test_" + std::to_string(std::random_device{}()));
   experiment::cell_request q;

@@ -15,7 +15,7 @@
 using namespace ltldiff::ltlf;
 
 namespace {
-const std::vector<std::string> props{"a", "b", "c"};
+const std::vector<std::string> dfa_props{"a", "b", "c"};
 }
 
 TEST_CASE("known minimal automata", "[ltlf][dfa]") {
@@ -43,12 +43,12 @@ TEST_CASE("the DFA accepts exactly the traces that satisfy the formula", "[ltlf]
   std::mt19937_64 rng(seed);
   formula_store s;
   for (int i = 0; i < 400; ++i) {
-    const formula f = ltldiff::support::random_formula(s, rng, 5, props);
-    const dfa d = to_dfa(s, f, props);
+    const formula f = ltldiff::support::random_formula(s, rng, 5, dfa_props);
+    const dfa d = to_dfa(s, f, dfa_props);
     evaluator ev(s, f);
     INFO(to_string(s, f) << " (" << d.size() << " states)");
     for (std::size_t T : {1u, 2u, 3u, 4u, 7u, 20u}) {
-      const trace tr = ltldiff::support::random_trace(rng, props, T, 0.5);
+      const trace tr = ltldiff::support::random_trace(rng, dfa_props, T, 0.5);
       REQUIRE(d.accepts(tr) == ev.holds(tr));
     }
     // Witnesses are real: a shortest accepted trace satisfies, a shortest rejected violates.
@@ -100,20 +100,20 @@ TEST_CASE("random pairs: the equivalence verdict matches the evaluator",
   formula_store s;
   int different = 0;
   for (int i = 0; i < 300; ++i) {
-    const formula f = ltldiff::support::random_formula(s, rng, 4, props);
-    const formula g = ltldiff::support::random_formula(s, rng, 4, props);
+    const formula f = ltldiff::support::random_formula(s, rng, 4, dfa_props);
+    const formula g = ltldiff::support::random_formula(s, rng, 4, dfa_props);
     const equivalence e = check_equivalence(s, f, g);
     evaluator ef(s, f), eg(s, g);
     INFO(to_string(s, f) << "  vs  " << to_string(s, g));
     if (e.equivalent) {
       for (int k = 0; k < 20; ++k) {
-        const trace tr = ltldiff::support::random_trace(rng, props, 1 + k % 6, 0.5);
+        const trace tr = ltldiff::support::random_trace(rng, dfa_props, 1 + k % 6, 0.5);
         REQUIRE(ef.holds(tr) == eg.holds(tr));
       }
     } else {
       ++different;
       REQUIRE(e.witness);
-      const trace w = parse_trace_string(to_string(*e.witness), props);
+      const trace w = parse_trace_string(to_string(*e.witness), dfa_props);
       REQUIRE(ef.holds(w) != eg.holds(w));
       REQUIRE(ef.holds(w) == e.first_accepts);
     }

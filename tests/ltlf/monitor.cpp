@@ -13,7 +13,7 @@
 using namespace ltldiff::ltlf;
 
 namespace {
-const std::vector<std::string> props{"a", "b", "c"};
+const std::vector<std::string> monitor_props{"a", "b", "c"};
 
 std::string verdicts(std::string_view f, std::string_view tr) {
   formula_store s;
@@ -84,10 +84,10 @@ TEST_CASE("the progression monitor agrees with the DFA monitor", "[ltlf][monitor
   formula_store s;
   int permanent = 0;
   for (int i = 0; i < 400; ++i) {
-    const formula f = ltldiff::support::random_formula(s, rng, 5, props);
-    dfa_monitor dm(to_dfa(s, f, props));
-    progression_monitor<std::string> pm(s, f, props);
-    const trace tr = ltldiff::support::random_trace(rng, props, 12, 0.5);
+    const formula f = ltldiff::support::random_formula(s, rng, 5, monitor_props);
+    dfa_monitor dm(to_dfa(s, f, monitor_props));
+    progression_monitor<std::string> pm(s, f, monitor_props);
+    const trace tr = ltldiff::support::random_trace(rng, monitor_props, 12, 0.5);
     const auto letters = dm.automaton().letters(tr);
     INFO(to_string(s, f) << " on " << to_string(tr));
     for (std::uint64_t l : letters) {

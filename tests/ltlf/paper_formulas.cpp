@@ -183,7 +183,9 @@ TEST_CASE("reading X as weak WX makes the three unsatisfiable formulas satisfiab
       {"Three Robots Stack Cube", "p1;p1,p2;p1,p2,p3,p4"},
       {"Take Photo", "p1,p2;p1,p2,p3,p4;p1,p2,p3,p4,p5"},
   };
-  for (const auto& [name, text] : repaired) {
+  // No structured binding: clang 14's lambdas cannot capture one.
+  for (const auto& entry : repaired) {
+    const std::string &name = entry.first, &text = entry.second;
     const auto& task = *std::find_if(tasks().begin(), tasks().end(),
                                      [&](const auto& t) { return t.name == name; });
     std::string weak = task.formula;

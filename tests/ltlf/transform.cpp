@@ -14,7 +14,7 @@ using namespace ltldiff::ltlf;
 
 namespace {
 
-const std::vector<std::string> props{"a", "b", "c"};
+const std::vector<std::string> transform_props{"a", "b", "c"};
 
 // The reference for the rewrite below, written independently as a plain recursion over the
 // tree (fine at the depths of random formulas): X → WX, a -> b → !a | b, atom a → atom c.
@@ -58,7 +58,7 @@ TEST_CASE("the identity transform returns the same node and builds nothing", "[l
   std::mt19937_64 rng(seed);
   formula_store s;
   for (int i = 0; i < 200; ++i) {
-    const formula f = ltldiff::support::random_formula(s, rng, 6, props);
+    const formula f = ltldiff::support::random_formula(s, rng, 6, transform_props);
     const std::size_t nodes = s.size();
     CHECK(transform(s, f, [](formula g) { return g; }) == f);
     CHECK(transform_operands(
@@ -74,7 +74,7 @@ TEST_CASE("a rewrite by transform agrees with a hand-written recursion on random
   std::mt19937_64 rng(seed);
   formula_store s;
   for (int i = 0; i < 500; ++i) {
-    const formula f = ltldiff::support::random_formula(s, rng, 6, props);
+    const formula f = ltldiff::support::random_formula(s, rng, 6, transform_props);
     INFO(to_string(s, f));
     REQUIRE(rewrite(s, f) == reference_rewrite(s, f));  // hash-consing: the same node
   }
@@ -115,7 +115,7 @@ TEST_CASE("copy between stores with renaming round-trips", "[ltlf][transform][co
   std::mt19937_64 rng(seed);
   formula_store from;
   for (int i = 0; i < 200; ++i) {
-    const formula f = ltldiff::support::random_formula(from, rng, 6, props);
+    const formula f = ltldiff::support::random_formula(from, rng, 6, transform_props);
     formula_store to;
     const formula g = copy(
         from, f, to, [&](const std::string& a) { return to.atom(std::string("x_").append(a)); });

@@ -40,7 +40,8 @@ TEST_CASE("the weight product agrees with a double-precision reference in every 
         INFO(rows << " x " << cols << ", batch " << batch);
         // Every operand inside a larger matrix: leading dimensions past the used rows, and a
         // frame of NaN around y that the product must not write.
-        const Eigen::MatrixXf wall = normal(rows + 5, cols, rng);
+        // One spare column: a block of a matrix without columns would offset its null pointer.
+        const Eigen::MatrixXf wall = normal(rows + 5, cols + 1, rng);
         const Eigen::MatrixXf xall = normal(cols + 3, batch, rng);
         const Eigen::VectorXf b = normal(rows, 1, rng);
         const auto w = wall.middleRows(2, rows);

@@ -174,13 +174,13 @@ TEST_CASE("no valid candidate gives no specification and the reasons", "[spec][g
 }
 
 TEST_CASE("a candidate's rejection is a reason, not an exception", "[spec][generate]") {
-  const auto no_json = detail::examine_candidate("nothing", 1, {});
+  const auto no_json = ltldiff::spec::detail::examine_candidate("nothing", 1, {});
   CHECK_FALSE(no_json.spec);
   CHECK(no_json.rejection == extract_json_object("nothing").reason);
-  const auto undeclared = detail::examine_candidate(spec_json("F p3"), 4, {});
+  const auto undeclared = ltldiff::spec::detail::examine_candidate(spec_json("F p3"), 4, {});
   CHECK_FALSE(undeclared.spec);
   CHECK(undeclared.rejection.starts_with("candidate 4:1:"));  // the validation message, verbatim
-  const auto ok = detail::examine_candidate(spec_json("F p1 & F p2"), 1, {});
+  const auto ok = ltldiff::spec::detail::examine_candidate(spec_json("F p1 & F p2"), 1, {});
   REQUIRE(ok.spec);
   CHECK(ok.rejection.empty());
   scripted_model m;

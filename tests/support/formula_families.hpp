@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ltldiff::support {
@@ -36,9 +37,19 @@ inline std::string sequence_family(int n) {
 // — visit p1 ... pn in this order, none before its predecessor. Minimal DFA: n + 2 states.
 inline std::string ordered_visits_family(int n) {
   using namespace families_detail;
+  // Appended piece by piece, not "(" + ...: GCC 12 at -O3 warns of a memcpy overlap inside
+  // operator+(const char*, string&&) here (a false -Wrestrict, beside the DFA tests).
   std::string inner = name("p", n);
-  for (int i = n - 1; i >= 1; --i) inner = "(" + name("p", i) + " & F " + inner + ")";
-  std::string f = "F" + inner;
+  for (int i = n - 1; i >= 1; --i) {
+    std::string outer = "(";
+    outer += name("p", i);
+    outer += " & F ";
+    outer += inner;
+    outer += ")";
+    inner = std::move(outer);
+  }
+  std::string f = "F";
+  f += inner;
   for (int i = 1; i < n; ++i) f += " & (!" + name("p", i + 1) + " U " + name("p", i) + ")";
   return f;
 }

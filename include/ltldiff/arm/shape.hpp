@@ -55,13 +55,29 @@ struct shape {
     const double n = d.norm();
     check(n > 0 && std::isfinite(n), "capsule segment");
     frame<> at;
-    at.rotation =
-        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d / n).toRotationMatrix();
+    at.rotation = rotation_from_z(d / n);
     at.translation = (a + b) / 2;
     return capsule(radius, n, at);
   }
 
  private:
+  // The rotation taking z to the direction u. Where u points up (u_z ≥ 0: every capsule of the
+  // Panda's model), bit for bit Eigen's Quaternion::FromTwoVectors(UnitZ, u); where it points
+  // down, the half turn about x followed by the short turn from -z to u, which stays accurate
+  // near -z where 1 + u_z cancels (and needs no JacobiSVD, whose instantiation in
+  // FromTwoVectors cost seconds of compile time in every translation unit of the arm world).
+  static Eigen::Matrix3d rotation_from_z(const Eigen::Vector3d& u) {
+    const Eigen::Vector3d v = u.normalized();
+    const double c = v.z();
+    if (c < 0) {
+      const double s = std::sqrt((1 - c) * 2), inverse = 1 / s;
+      return Eigen::Quaterniond(s * 0.5, v.y() * inverse, -v.x() * inverse, 0.0)
+                 .toRotationMatrix() *
+             Eigen::Vector3d(1, -1, -1).asDiagonal();
+    }
+    const double s = std::sqrt((1 + c) * 2), inverse = 1 / s;
+    return Eigen::Quaterniond(s * 0.5, -v.y() * inverse, v.x() * inverse, 0.0).toRotationMatrix();
+  }
   static void check(bool ok, const char* what) {
     if (!ok) throw error::create(std::string("ltldiff::arm::shape: ") + what + " must be > 0");
   }

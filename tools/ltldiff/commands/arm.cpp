@@ -14,6 +14,7 @@
 #include "ltldiff/arm/panda.hpp"
 
 namespace ltldiff::cli {
+namespace arm_command_impl {
 namespace {
 
 namespace arm = ltldiff::arm;
@@ -161,9 +162,10 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace arm_command_impl
 
 extern const command arm_command{
-    "arm", "Panda forward and inverse kinematics, one joint vector or TCP pose a line",
+    "arm", helper_summary("arm"),
     "usage: ltldiff arm fk [FILE | -] [--jacobian]\n"
     "       ltldiff arm ik [FILE | -] [--seed S]\n"
     "\n"
@@ -183,6 +185,6 @@ extern const command arm_command{
     "     on standard error.\n"
     "  --seed S     seed of the restarts' random engine (default 0); same seed, same answers\n"
     "Exit status: 0 done, 1 some ik target not reached, 2 error.\n",
-    run};
+    arm_command_impl::run};
 
 }  // namespace ltldiff::cli

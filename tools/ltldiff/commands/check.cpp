@@ -6,6 +6,7 @@
 #include "ltldiff/ltlf/parse.hpp"
 
 namespace ltldiff::cli {
+namespace check_command_impl {
 namespace {
 
 int run(args& a) {
@@ -29,6 +30,7 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace check_command_impl
 
 extern const command check_command{
     "check", "check a formula on a finite trace",
@@ -43,6 +45,6 @@ extern const command check_command{
     "  -f FILE         read the formula from FILE ('-' for standard input)\n"
     "  --positions     print '<step> <verdict>' for every step instead\n"
     "Exit status: 0 satisfied, 1 violated, 2 error.\n",
-    run};
+    check_command_impl::run};
 
 }  // namespace ltldiff::cli

@@ -6,6 +6,7 @@
 #include "ltldiff/ltlf/parse.hpp"
 
 namespace ltldiff::cli {
+namespace dfa_command_impl {
 namespace {
 
 int run(args& a) {
@@ -23,6 +24,7 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace dfa_command_impl
 
 extern const command dfa_command{
     "dfa", "the minimal DFA of a formula",
@@ -33,6 +35,6 @@ extern const command dfa_command{
     "The construction stops with an error past N states in any automaton it builds\n"
     "(--max-states, default 1000000) or N nodes in their decision diagrams (--max-nodes,\n"
     "default 16000000).\n",
-    run};
+    dfa_command_impl::run};
 
 }  // namespace ltldiff::cli

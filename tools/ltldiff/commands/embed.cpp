@@ -6,6 +6,7 @@
 #include "ltldiff/ltlf/parse.hpp"
 
 namespace ltldiff::cli {
+namespace embed_command_impl {
 namespace {
 
 int run(args& a) {
@@ -34,6 +35,7 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace embed_command_impl
 
 extern const command embed_command{
     "embed", "the paper's AST embedding of a formula",
@@ -48,6 +50,6 @@ extern const command embed_command{
     "  --format F      csv (one line, default) or json (an array)\n"
     "  -f FILE         read the formula from FILE\n"
     "Exit status: 0 printed, 2 error (e.g. the formula needs more than --dim entries).\n",
-    run};
+    embed_command_impl::run};
 
 }  // namespace ltldiff::cli

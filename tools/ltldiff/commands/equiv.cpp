@@ -7,6 +7,7 @@
 #include "ltldiff/ltlf/read_trace.hpp"
 
 namespace ltldiff::cli {
+namespace equiv_command_impl {
 namespace {
 
 int run(args& a) {
@@ -25,6 +26,7 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace equiv_command_impl
 
 extern const command equiv_command{
     "equiv", "are two formulas equivalent on finite traces?",
@@ -32,6 +34,6 @@ extern const command equiv_command{
     "\n"
     "Prints 'equivalent', or 'different' and a shortest trace that tells them apart.\n"
     "Exit status: 0 equivalent, 1 different, 2 error.\n",
-    run};
+    equiv_command_impl::run};
 
 }  // namespace ltldiff::cli

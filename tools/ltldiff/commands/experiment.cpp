@@ -31,6 +31,7 @@ namespace ltldiff::cli {
 
 // The library headers' fingerprint (generated: tools/CMakeLists.txt), the cache's key.
 extern const char* const source_fingerprint;
+namespace experiment_command_impl {
 namespace {
 
 namespace ex = ltldiff::experiment;
@@ -321,9 +322,10 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace experiment_command_impl
 
 extern const command experiment_command{
-    "experiment", "the paper's experiments: one cell, the grid, the tables; --quick, the demo",
+    "experiment", helper_summary("experiment"),
     "usage: ltldiff experiment --quick [--task T] [--out DIR]\n"
     "       ltldiff experiment cell --task T --demos N --method M --out FILE.json [--seed S]\n"
     "                               [--episodes E] [--cache DIR] [--steps K] [--guide-steps K]\n"
@@ -352,6 +354,6 @@ extern const command experiment_command{
     "  --steps K         optimiser steps per policy network (default 4000)\n"
     "  --guide-steps K   optimiser steps of g_phi (default 3000)\n"
     "Exit status: 0 done, 2 error (bad argument, unknown task or method, a failed cell).\n",
-    run};
+    experiment_command_impl::run};
 
 }  // namespace ltldiff::cli

@@ -13,6 +13,7 @@
 #include "ltldiff/arm/write_dataset.hpp"
 
 namespace ltldiff::cli {
+namespace gen_data_command_impl {
 namespace {
 
 namespace arm = ltldiff::arm;
@@ -80,9 +81,10 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace gen_data_command_impl
 
 extern const command gen_data_command{
-    "gen-data", "a task's demonstration dataset (LTLf-guided or RoboFactory baseline generator)",
+    "gen-data", helper_summary("gen-data"),
     "usage: ltldiff gen-data --task NAME --demos N --out DIR [--seed S] [--generator "
     "ltlf|baseline]\n"
     "                        [--jobs J] [--force] [--no-modulation] [--quiet]\n"
@@ -102,6 +104,6 @@ extern const command gen_data_command{
     "  --quiet               no progress line on standard error\n"
     "Exit status: 0 written, 2 error (unknown task, DIR exists, too few demos from the scenes\n"
     "tried, a formula no order of the task's segments satisfies).\n",
-    run};
+    gen_data_command_impl::run};
 
 }  // namespace ltldiff::cli

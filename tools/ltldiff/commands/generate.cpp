@@ -12,6 +12,7 @@
 #endif
 
 namespace ltldiff::cli {
+namespace generate_command_impl {
 namespace {
 
 using model_fn = std::function<std::string(std::string_view, std::string_view)>;
@@ -86,9 +87,10 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace generate_command_impl
 
 extern const command generate_command{
-    "generate", "an LTLf specification from a task description, by a language model",
+    "generate", helper_summary("generate"),
     "usage: ltldiff generate --task-file T.txt (--endpoint URL --model NAME | --replay FILE)\n"
     "                        [-k 10] [--out spec.json] [--record FILE]\n"
     "\n"
@@ -105,6 +107,6 @@ extern const command generate_command{
     "  -k N            candidates to ask for (default 10)\n"
     "  --out FILE      write the specification to FILE instead of standard output\n"
     "Exit status: 0 a specification was chosen, 2 none was valid or an error.\n",
-    run};
+    generate_command_impl::run};
 
 }  // namespace ltldiff::cli

@@ -12,6 +12,7 @@
 #include "nlohmann/json.hpp"
 
 namespace ltldiff::cli {
+namespace inspect_command_impl {
 namespace {
 
 namespace arm = ltldiff::arm;
@@ -131,9 +132,10 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace inspect_command_impl
 
 extern const command inspect_command{
-    "inspect", "a demonstration dataset: its manifest's summary and one line per episode",
+    "inspect", helper_summary("inspect"),
     "usage: ltldiff inspect DIR [--json]\n"
     "\n"
     "Reads DIR/manifest.json and every episode's arrays (docs/demonstrations.md, \"File\n"
@@ -148,6 +150,6 @@ extern const command inspect_command{
     "             satisfied, attempts)\n"
     "Exit status: 0 read, 2 error (a missing or malformed manifest or array: the message names\n"
     "the file and the field).\n",
-    run};
+    inspect_command_impl::run};
 
 }  // namespace ltldiff::cli

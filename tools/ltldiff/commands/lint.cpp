@@ -7,6 +7,7 @@
 #include "ltldiff/spec/spec.hpp"
 
 namespace ltldiff::cli {
+namespace lint_command_impl {
 namespace {
 
 int run(args& a) {
@@ -29,6 +30,7 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace lint_command_impl
 
 extern const command lint_command{
     "lint", "check a formula or specification: satisfiable, valid, vacuous, unused",
@@ -39,6 +41,6 @@ extern const command lint_command{
     "violating trace, declared propositions the formula never uses (--props, or a spec's),\n"
     "and vacuous subformula occurrences.\n"
     "Exit status: 0 usable, 1 unsatisfiable or valid, 2 error.\n",
-    run};
+    lint_command_impl::run};
 
 }  // namespace ltldiff::cli

@@ -7,6 +7,7 @@
 #include "ltldiff/ltlf/parse.hpp"
 
 namespace ltldiff::cli {
+namespace monitor_command_impl {
 namespace {
 
 int run(args& a) {
@@ -24,6 +25,7 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace monitor_command_impl
 
 extern const command monitor_command{
     "monitor", "four-valued verdicts of a formula on every prefix of a trace",
@@ -36,6 +38,6 @@ extern const command monitor_command{
     "  presumably-violated   the prefix as it stands violates it; a continuation could change it\n"
     "The trace is read as by 'ltldiff check'.\n"
     "Exit status: 0 printed, 2 error.\n",
-    run};
+    monitor_command_impl::run};
 
 }  // namespace ltldiff::cli

@@ -6,6 +6,7 @@
 #include "ltldiff/ltlf/print.hpp"
 
 namespace ltldiff::cli {
+namespace parse_command_impl {
 namespace {
 
 int run(args& a) {
@@ -18,6 +19,7 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace parse_command_impl
 
 extern const command parse_command{
     "parse", "print a formula in normal form",
@@ -28,6 +30,6 @@ extern const command parse_command{
     "  -f FILE         read the formula from FILE ('-' for standard input)\n"
     "  --full-parens   parenthesise every compound operand\n"
     "Exit status: 0 parsed, 2 error (the message shows the place with a caret).\n",
-    run};
+    parse_command_impl::run};
 
 }  // namespace ltldiff::cli

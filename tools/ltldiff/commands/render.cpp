@@ -15,6 +15,7 @@
 #include "ltldiff/detail/write_file.hpp"
 
 namespace ltldiff::cli {
+namespace render_command_impl {
 namespace {
 
 namespace arm = ltldiff::arm;
@@ -92,9 +93,10 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace render_command_impl
 
 extern const command render_command{
-    "render", "one state of a recorded demonstration as an SVG picture",
+    "render", helper_summary("render"),
     "usage: ltldiff render --episode DIR/episode_NNNNNN --svg out.svg [--step T]\n"
     "\n"
     "Rebuilds the episode's scene from its task and seed (DIR/manifest.json), puts the arms and\n"
@@ -105,6 +107,6 @@ extern const command render_command{
     "  --step T   the state to draw, from 0 (the start) to the episode's steps\n"
     "Exit status: 0 written, 2 error (a missing episode or manifest, a bad step, an unwritable\n"
     "file).\n",
-    run};
+    render_command_impl::run};
 
 }  // namespace ltldiff::cli

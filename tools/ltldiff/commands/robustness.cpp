@@ -7,6 +7,7 @@
 #include "ltldiff/ltlf/signals.hpp"
 
 namespace ltldiff::cli {
+namespace robustness_command_impl {
 namespace {
 
 int run(args& a) {
@@ -42,6 +43,7 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace robustness_command_impl
 
 extern const command robustness_command{
     "robustness", "quantitative satisfaction of a formula on real-valued signals",
@@ -56,6 +58,6 @@ extern const command robustness_command{
     "  --grad          then print d(robustness)/d(value) as CSV, same header and shape\n"
     "  -f FILE         read the formula from FILE\n"
     "Exit status: 0 printed, 2 error.\n",
-    run};
+    robustness_command_impl::run};
 
 }  // namespace ltldiff::cli

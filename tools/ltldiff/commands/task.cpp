@@ -16,6 +16,7 @@
 #include "nlohmann/json.hpp"
 
 namespace ltldiff::cli {
+namespace task_command_impl {
 namespace {
 
 namespace arm = ltldiff::arm;
@@ -156,9 +157,10 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace task_command_impl
 
 extern const command task_command{
-    "task", "the eleven RoboFactory tasks of the arm world: list, show, run the scripted solution",
+    "task", helper_summary("task"),
     "usage: ltldiff task list\n"
     "       ltldiff task show NAME\n"
     "       ltldiff task run NAME [--seed S] [--svg out.svg] [--csv trace.csv] [--json]\n"
@@ -177,6 +179,6 @@ extern const command task_command{
     "             with contacts), collision_pairs, planned, failure\n"
     "Exit status: 0 success with the formula satisfied, 1 otherwise, 2 error (unknown task, bad\n"
     "seed, unwritable file).\n",
-    run};
+    task_command_impl::run};
 
 }  // namespace ltldiff::cli

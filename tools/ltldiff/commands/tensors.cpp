@@ -6,6 +6,7 @@
 #include "ltldiff/nn/safetensors.hpp"
 
 namespace ltldiff::cli {
+namespace tensors_command_impl {
 namespace {
 
 int run(args& a) {
@@ -33,6 +34,7 @@ int run(args& a) {
 }
 
 }  // namespace
+}  // namespace tensors_command_impl
 
 extern const command tensors_command{
     "tensors", "list the tensors and metadata of a safetensors weight file",
@@ -42,6 +44,6 @@ extern const command tensors_command{
     "'NAME DTYPE [SHAPE]' in name order, then the totals. The whole file is checked\n"
     "(docs/safetensors.md); a malformed one is reported with the byte and tensor.\n"
     "Exit status: 0 listed, 2 error.\n",
-    run};
+    tensors_command_impl::run};
 
 }  // namespace ltldiff::cli
