@@ -2,13 +2,12 @@
 #
 # Compiles each GROUP of <target>'s sources as one translation unit: the heavy headers (the arm
 # world, the networks, the policies) are then parsed, instantiated and optimised once per group
-# instead of once per file (docs/performance.md, "Build"). A group of one source compiles it as
+# instead of once per file (docs/performance.md, "The build"). A group of one source compiles it as
 # it is. The wrapper made for a group includes its sources by their path in the source tree
 # (found through an include directory), so its text, and ccache's key with CCACHE_BASEDIR set,
 # are the same in every clone. Sources of one group share a translation unit: what a file keeps
 # to itself goes in its own namespace, or in an anonymous one with names no other member uses.
 function(ltldiff_add_groups target)
-  set(groups "")
   set(current "")
   set(index 0)
   foreach(item IN LISTS ARGN ITEMS GROUP)  # a last GROUP closes the last group

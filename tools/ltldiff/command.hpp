@@ -21,8 +21,8 @@ struct command {
 
 // A command that `ltldiff` runs in a helper executable (git-style), so that `ltldiff` itself
 // links only the standard library: the commands of the arm world need FCL and libccd, and
-// `generate` the HTTP client with OpenSSL and brotli, whose loading and binding would triple the
-// start-up of every LTLf command (docs/performance.md, "Start-up").
+// `generate` the HTTP client with OpenSSL and brotli, whose loading and binding made every LTLf
+// command start six times slower (docs/performance.md, "Start-up of the command-line tool").
 struct helper_command {
   std::string_view name;
   std::string_view summary;
