@@ -1,5 +1,5 @@
 # The ltldiff command-line tool, git-style: `ltldiff` runs the LTLf commands itself and links
-# the standard library alone, so it starts in about a millisecond; the commands of the arm world
+# the standard library alone, so it starts in about 2.4 ms; the commands of the arm world
 # (FCL, libccd) and `generate` (cpp-httplib with OpenSSL and brotli) run in helper executables
 # that `ltldiff` executes with the same arguments (ltldiff/command.hpp). One file per command in
 # commands/; the commands of one executable compile as one translation unit.
@@ -8,8 +8,8 @@ add_library(ltldiff_cli_common OBJECT ltldiff/tool.cpp ltldiff/args.cpp)
 # in the build tree they lie beside it.
 file(RELATIVE_PATH ltldiff_helper_dir ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_LIBEXECDIR}/ltldiff)
-target_compile_definitions(ltldiff_cli_common PRIVATE LTLDIFF_VERSION="${PROJECT_VERSION}"
-                           LTLDIFF_HELPER_DIR="${ltldiff_helper_dir}")
+target_compile_definitions(ltldiff_cli_common PUBLIC LTLDIFF_VERSION="${PROJECT_VERSION}"
+                           PRIVATE LTLDIFF_HELPER_DIR="${ltldiff_helper_dir}")
 target_include_directories(ltldiff_cli_common PUBLIC common)
 target_link_libraries(ltldiff_cli_common PUBLIC ltldiff::ltlf ltldiff_strict ltldiff_native)
 
@@ -28,7 +28,6 @@ ltldiff_add_groups(ltldiff_arm_helper
 set_target_properties(ltldiff_arm_helper PROPERTIES OUTPUT_NAME ltldiff-arm)
 target_link_libraries(ltldiff_arm_helper PRIVATE ltldiff_cli_common ltldiff::arm
                       ltldiff::experiment)
-target_compile_definitions(ltldiff_arm_helper PRIVATE LTLDIFF_VERSION="${PROJECT_VERSION}")
 
 add_executable(ltldiff_generate_helper ltldiff/helpers/generate.cpp ltldiff/commands/generate.cpp)
 set_target_properties(ltldiff_generate_helper PROPERTIES OUTPUT_NAME ltldiff-generate)

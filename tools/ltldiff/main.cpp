@@ -1,5 +1,6 @@
 // ltldiff — command-line front end of the library. The LTLf commands run here; the others in
-// helper executables (command.hpp, helper_commands), so this one starts in about a millisecond.
+// helper executables (command.hpp, helper_commands), so this one starts in about
+// 2.4 ms (docs/performance.md).
 #include "command.hpp"
 
 namespace ltldiff::cli {
